@@ -1,0 +1,12 @@
+// Camera rays and the pixel footprint that scales every epsilon.
+
+// Angle subtended by one pixel at unit distance (radians): epsilon(t) = k * t * pixel_angle().
+float pixel_angle() {
+    return 2.0 * u_tan_half_fov / u_resolution.y;
+}
+
+// The primary ray through a pixel position given in whole-image pixels (origin lower left).
+vec3 camera_direction(vec2 pixel) {
+    vec2 ndc = (pixel - 0.5 * u_resolution) / (0.5 * u_resolution.y);
+    return normalize(u_cam_forward + u_tan_half_fov * (ndc.x * u_cam_right + ndc.y * u_cam_up));
+}

@@ -1,0 +1,6 @@
+// The renderer proper, written once for every fractal: camera, distance, marcher, normals, lighting.
+#include "core/camera.glsl"
+#include "core/distance.glsl"
+#include "core/march.glsl"
+#include "core/normals.glsl"
+#include "core/lighting.glsl"

@@ -1,0 +1,16 @@
+// @effect "Ambient occlusion sampled along the normal: DE taps at growing heights, each compared with its height"
+uniform int ao_samples;    // @param min=1 max=32 default=5 "DE samples along the normal"
+uniform float ao_radius;   // @param min=0.001 max=1 default=0.06 "Farthest sample, as a fraction of the ray length (scale-free)"
+uniform float ao_strength; // @param min=0 max=4 default=1 "How dark occluded creases get"
+
+float ao_sampled(vec3 p, vec3 n, float t) {
+    float radius = ao_radius * t;
+    float occluded = 0.0, weight = 1.0, total = 0.0;
+    for (int i = 1; i <= ao_samples; i++) {
+        float height = radius * float(i) / float(ao_samples);
+        occluded += weight * clamp((height - de(p + n * height)) / height, 0.0, 1.0);
+        total += weight;
+        weight *= 0.6;
+    }
+    return clamp(1.0 - ao_strength * occluded / total, 0.0, 1.0);
+}

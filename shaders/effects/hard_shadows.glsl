@@ -1,0 +1,7 @@
+// @effect excludes=soft_shadows "Hard shadows from the sun: one shadow ray per lit pixel"
+#include "core/shadow_march.glsl"
+#define HAS_SHADOWS
+
+float light_visibility(vec3 p, vec3 n, vec3 l, float t) {
+    return shadow_march(p, n, l, 0.0, t);
+}

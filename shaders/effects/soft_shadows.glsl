@@ -1,0 +1,8 @@
+// @effect excludes=hard_shadows "Soft shadows with a penumbra: min(k d / t) along the shadow ray"
+#include "core/shadow_march.glsl"
+#define HAS_SHADOWS
+uniform float soft_shadows_k; // @param min=1 max=256 default=16 "Penumbra factor k: larger is sharper"
+
+float light_visibility(vec3 p, vec3 n, vec3 l, float t) {
+    return shadow_march(p, n, l, soft_shadows_k, t);
+}

@@ -1,0 +1,34 @@
+// @fractal "Menger sponge by folds: abs, sort, scale about a corner, with a rotation between iterations"
+// DE: the unit box's exact distance in the folded space divided by scale^n (exact up to that scale).
+// Step factor 1: folds are isometries and the scaling is undone exactly, so the DE is a lower bound.
+uniform int menger_iterations; // @param min=1 max=12 default=5 group=Shape "Levels of holes"
+uniform float menger_scale;    // @param min=1.5 max=4 default=3 group=Shape "Scale per iteration (3 is the classic sponge)"
+uniform vec3 menger_offset;    // @param min=0 max=2 default=1,1,1 group=Shape "Corner the scaling is centred on"
+uniform vec3 menger_rotation;  // @param min=-180 max=180 default=0,0,0 group=Twist "Rotation between iterations, degrees about x, y, z"
+
+const float menger_step_factor = 1.0;
+
+float menger_bound() {
+    vec3 o = menger_offset;
+    return 1.7321 * max(1.0, max(o.x, max(o.y, o.z)));
+}
+
+float menger_de(vec3 p, inout Orbit orbit) {
+    orbit.degree = menger_scale;
+    mat3 twist = rotation_xyz(menger_rotation);
+    float s = menger_scale;
+    vec3 c = menger_offset * (s - 1.0);
+    float scale = 1.0;
+    int count = iteration_limit(menger_iterations);
+    for (int i = 0; i < count; i++) {
+        p = abs(p);
+        pSortDescending(p);
+        p = s * p - c;
+        // The middle layer along z stays centred: fold it back so the holes go through.
+        if (p.z < -0.5 * c.z) p.z += c.z;
+        p = twist * p;
+        scale *= s;
+        orbit_step(orbit, p);
+    }
+    return fBox(p, vec3(1.0)) / scale;
+}

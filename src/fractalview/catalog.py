@@ -1,0 +1,57 @@
+"""What the shader library offers, read from its files: fractals, effects and engine sections.
+
+The fractal list is the listing of shaders/fractals/*.glsl and the effect list that of
+shaders/effects/*.glsl; engine sections (lighting, colouring, quality) are core files with an
+@section header. Nothing here names a fractal or an effect.
+"""
+
+from __future__ import annotations
+
+from functools import cache
+
+from .declarations import Unit, parse_unit
+from .paths import shaders_dir
+
+
+def _units(folder: str, kind: str) -> dict[str, Unit]:
+    units = {}
+    for path in sorted((shaders_dir() / folder).glob("*.glsl")):
+        units[path.stem] = parse_unit(path.read_text(), kind, path.stem, f"{folder}/{path.name}")
+    return units
+
+
+@cache
+def fractals() -> dict[str, Unit]:
+    return _units("fractals", "fractal")
+
+
+@cache
+def effects() -> dict[str, Unit]:
+    return _units("effects", "effect")
+
+
+@cache
+def sections() -> dict[str, Unit]:
+    found = {}
+    for path in sorted((shaders_dir() / "core").glob("*.glsl")):
+        text = path.read_text()
+        for line in text.splitlines():
+            if line.lstrip().startswith("// @section"):
+                name = line.split()[2]
+                found[name] = parse_unit(text, "section", name, f"core/{path.name}")
+                break
+    return found
+
+
+def reload() -> None:
+    """Forget what was read, after shader files changed on disk (hot reload)."""
+    for fn in (fractals, effects, sections):
+        fn.cache_clear()
+
+
+def read_shader(name: str) -> str:
+    """Text of shaders/NAME, for the preprocessor's #include."""
+    path = shaders_dir() / name
+    if not path.is_file():
+        raise FileNotFoundError(name)
+    return path.read_text()

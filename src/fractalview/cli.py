@@ -1,0 +1,118 @@
+"""The command line: `fractalview [SCENE]`, `fractalview render`, `fractalview list`.
+
+Every failure the user can cause (a bad scene, an unwritable output, a shader that does not compile)
+ends with one line on stderr and exit status 2, never a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from . import catalog
+from .context import ContextError
+from .declarations import DeclarationError, Param
+from .files import OutputError
+from .preprocessor import PreprocessError
+from .scene import SceneError
+from .shader_build import ShaderError
+
+USER_ERRORS = (SceneError, OutputError, ShaderError, ContextError, PreprocessError, DeclarationError)
+SUBCOMMANDS = ("render", "list")
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    try:
+        if argv and argv[0] in SUBCOMMANDS:
+            return {"render": _render, "list": _list}[argv[0]](argv[1:])
+        return _explore(argv)
+    except USER_ERRORS as exc:
+        print(f"fractalview: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        return 130
+
+
+def _size(text: str) -> tuple[int, int]:
+    try:
+        w, h = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected WIDTHxHEIGHT like 640x360, got {text!r}") from None
+    if not (1 <= w <= 32768 and 1 <= h <= 32768):
+        raise argparse.ArgumentTypeError(f"size must be between 1x1 and 32768x32768, got {text!r}")
+    return w, h
+
+
+def _render(argv: list[str]) -> int:
+    parser = argparse.ArgumentParser(prog="fractalview render", description="Render a scene to a PNG.")
+    parser.add_argument("scene", help="a .toml scene or a PNG that fractalview wrote")
+    parser.add_argument("-o", "--output", required=True, help="PNG to write (the scene is embedded)")
+    parser.add_argument("--size", type=_size, default=(1280, 720), metavar="WxH", help="default 1280x720")
+    parser.add_argument("--overwrite", action="store_true", help="replace OUTPUT if it exists")
+    args = parser.parse_args(argv)
+    from . import load_scene, render, save_png
+
+    scene = load_scene(args.scene)
+    output = Path(args.output)
+    if output.exists() and not args.overwrite:  # fail before the render, not after it
+        raise OutputError(f"{output}: already exists (pass --overwrite to replace it)")
+    width, height = args.size
+    with _progress_bar(f"rendering {width}x{height}") as progress:
+        frame = render(scene, width, height, progress=progress)
+    written = save_png(output, frame.color, scene, overwrite=args.overwrite)
+    print(f"wrote {written} ({width}x{height}, {scene.fractal})")
+    return 0
+
+
+class _progress_bar:
+    """A tqdm bar over tiles that appears only when a render takes more than a moment."""
+
+    def __init__(self, label: str):
+        self.label, self.bar = label, None
+
+    def __enter__(self):
+        return self
+
+    def __call__(self, done: int, total: int) -> None:
+        if self.bar is None:
+            from tqdm import tqdm
+
+            self.bar = tqdm(total=total, desc=self.label, unit="tile", delay=0.5, leave=False)
+        self.bar.update(done - self.bar.n)
+
+    def __exit__(self, *exc) -> None:
+        if self.bar is not None:
+            self.bar.close()
+
+
+def _list(argv: list[str]) -> int:
+    parser = argparse.ArgumentParser(prog="fractalview list",
+                                     description="List fractals and effects with their parameters.")
+    parser.parse_args(argv)
+    print("Fractals ([params] of a scene):")
+    for name, unit in catalog.fractals().items():
+        _print_unit(name, unit.help, unit.params)
+    print("\nEffects ([effects] of a scene; each is compiled in only when listed):")
+    for name, unit in catalog.effects().items():
+        excludes = unit.attrs.get("excludes")
+        _print_unit(name, unit.help + (f" (not with {excludes})" if excludes else ""), unit.params)
+    return 0
+
+
+def _print_unit(name: str, help_text: str, params: tuple[Param, ...]) -> None:
+    print(f"  {name}: {help_text}")
+    for p in params:
+        default = ",".join(f"{v:g}" for v in p.default) if p.type == "vec3" else p.default
+        print(f"      {p.key:<14} {p.type:<6} {p.describe_range():<16} default {default!s:<12} {p.help}")
+
+
+def _explore(argv: list[str]) -> int:
+    parser = argparse.ArgumentParser(
+        prog="fractalview", description="Explore a 3D fractal (subcommands: render, list).")
+    parser.add_argument("scene", nargs="?", help="a .toml scene or a fractalview PNG (default: the Mandelbulb)")
+    args = parser.parse_args(argv)
+    from .explorer import explore
+
+    return explore(args.scene)

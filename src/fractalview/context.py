@@ -1,0 +1,32 @@
+"""The OpenGL context: the caller's current one (the explorer's window), else a headless EGL one."""
+
+from __future__ import annotations
+
+import moderngl
+
+_headless: moderngl.Context | None = None
+
+
+class ContextError(Exception):
+    """No OpenGL 3.3 context could be had; the message says what to install."""
+
+
+def get_context() -> moderngl.Context:
+    try:
+        return moderngl.create_context()  # a context made current by the caller, e.g. a GLFW window
+    except Exception:
+        return headless_context()
+
+
+def headless_context() -> moderngl.Context:
+    global _headless
+    if _headless is None:
+        try:
+            _headless = moderngl.create_context(standalone=True, backend="egl", require=330)
+        except Exception as exc:
+            raise ContextError(
+                f"cannot create a headless OpenGL context through EGL ({exc}); on Debian install "
+                "libegl1 libegl-mesa0 libgl1-mesa-dri libgles2 (scripts/install-system-deps.sh)") from None
+        if "softpipe" in _headless.info.get("GL_RENDERER", "").lower():
+            raise ContextError("EGL gave Mesa's softpipe, 100x slower than llvmpipe; refusing to render with it")
+    return _headless

@@ -1,0 +1,21 @@
+"""What a render returns: colour plus the arrays (AOVs) that tests and benchmarks read."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass
+class Frame:
+    color: np.ndarray     # float32 H x W x 3, sRGB in [0, 1], row 0 at the top
+    depth: np.ndarray     # float32 H x W, ray length to the hit, +inf where the ray missed
+    steps: np.ndarray     # int32 H x W, march steps of the primary ray
+    de_evals: np.ndarray  # int32 H x W, every DE evaluation of the pixel (march, normals, AO, shadows)
+    iterations: np.ndarray  # int32 H x W, fractal iterations at the hit
+    normal: np.ndarray    # float32 H x W x 3, unit surface normal, 0 where the ray missed
+
+    @property
+    def hit(self) -> np.ndarray:
+        return np.isfinite(self.depth)

@@ -1,0 +1,32 @@
+"""PNG output: 8-bit sRGB pixels with the scene embedded, written atomically."""
+
+from __future__ import annotations
+
+import io
+import os
+from pathlib import Path
+
+import numpy as np
+from PIL import Image, PngImagePlugin
+
+from .files import write_atomically
+from .scene import Scene
+from .scene_io import PNG_SCENE_KEY, scene_to_toml
+
+
+def to_8bit(colour: np.ndarray) -> np.ndarray:
+    return (np.clip(np.nan_to_num(colour), 0.0, 1.0) * 255.0 + 0.5).astype(np.uint8)
+
+
+def png_bytes(colour: np.ndarray, scene: Scene | None = None) -> bytes:
+    info = PngImagePlugin.PngInfo()
+    if scene is not None:
+        info.add_itxt(PNG_SCENE_KEY, scene_to_toml(scene))
+    buffer = io.BytesIO()
+    Image.fromarray(to_8bit(colour), "RGB").save(buffer, format="PNG", pnginfo=info)
+    return buffer.getvalue()
+
+
+def save_png(path: str | os.PathLike, colour: np.ndarray, scene: Scene | None = None,
+             overwrite: bool = False) -> Path:
+    return write_atomically(path, png_bytes(colour, scene), overwrite)

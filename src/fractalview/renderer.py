@@ -1,0 +1,143 @@
+"""One renderer for the window and for headless use: programs per scene structure, uniforms per frame,
+drawing in tiles (no single draw runs long enough for a GPU watchdog) and reading back colour and AOVs."""
+
+from __future__ import annotations
+
+import math
+from typing import Callable, Iterator
+
+import moderngl
+import numpy as np
+
+from . import catalog
+from .context import get_context
+from .frame import Frame
+from .scene import Scene
+from .shader_build import ShaderError, explain_compile_error, fragment_source, vertex_source
+
+DEFAULT_TILE = 256  # pixels per tile side: about 30 ms per draw on llvmpipe
+ProgressCallback = Callable[[int, int], None]
+
+
+class Renderer:
+    def __init__(self, ctx: moderngl.Context | None = None):
+        self.ctx = ctx or get_context()
+        self._programs: dict[str, tuple[moderngl.Program, moderngl.VertexArray]] = {}
+        self._targets: dict[tuple[int, int], moderngl.Framebuffer] = {}
+        self.compilations = 0  # programs compiled so far: a slider drag must not add to this
+
+    # --- programs -------------------------------------------------------------------------------
+
+    def program(self, scene: Scene) -> tuple[moderngl.Program, moderngl.VertexArray]:
+        source = fragment_source(scene)
+        cached = self._programs.get(source.key)
+        if cached is None:
+            try:
+                program = self.ctx.program(vertex_shader=vertex_source(), fragment_shader=source.text)
+            except moderngl.Error as exc:
+                raise ShaderError(explain_compile_error(str(exc), source)) from None
+            cached = (program, self.ctx.vertex_array(program, []))
+            self._programs[source.key] = cached
+            self.compilations += 1
+        return cached
+
+    def set_uniforms(self, program: moderngl.Program, scene: Scene, width: int, height: int) -> None:
+        values = _camera_uniforms(scene.camera)
+        values["u_resolution"] = (float(width), float(height))
+        units = [(catalog.fractals()[scene.fractal], scene.params)]
+        units += [(catalog.sections()[name], getattr(scene, name)) for name in catalog.sections()]
+        units += [(catalog.effects()[name], params) for name, params in scene.effects.items()]
+        for unit, table in units:
+            for param in unit.params:
+                if param.uniform:
+                    values[param.uniform] = param.uniform_value(table[param.key])
+        for name, value in values.items():
+            uniform = program.get(name, None)
+            if uniform is not None:  # the driver drops uniforms the code does not use
+                uniform.value = value
+
+    # --- drawing --------------------------------------------------------------------------------
+
+    def target(self, width: int, height: int) -> moderngl.Framebuffer:
+        """An offscreen framebuffer with the three float outputs of core/main.glsl."""
+        key = (width, height)
+        if key not in self._targets:
+            attachments = [self.ctx.texture((width, height), 4, dtype="f4") for _ in range(3)]
+            self._targets[key] = self.ctx.framebuffer(color_attachments=attachments)
+        return self._targets[key]
+
+    def draw(self, scene: Scene, width: int, height: int, region: tuple[int, int, int, int],
+             target: moderngl.Framebuffer, jitter: tuple[float, float] = (0.0, 0.0)) -> None:
+        """Draw region (x, y, w, h) of the whole width x height image, y counted from the top,
+        into the lower-left corner of `target`."""
+        program, vao = self.program(scene)
+        self.set_uniforms(program, scene, width, height)
+        x, y, w, h = region
+        program["u_tile_origin"].value = (float(x), float(height - y - h))
+        jitter_uniform = program.get("u_jitter", None)
+        if jitter_uniform is not None:
+            jitter_uniform.value = jitter
+        target.use()
+        self.ctx.viewport = (0, 0, w, h)
+        vao.render(moderngl.TRIANGLES, vertices=3)
+
+    def render(self, scene: Scene, width: int, height: int, tile: int = DEFAULT_TILE,
+               progress: ProgressCallback | None = None) -> Frame:
+        if width < 1 or height < 1:
+            raise ValueError(f"image size must be at least 1x1, got {width}x{height}")
+        samples = scene.quality["aa"]
+        colour = np.zeros((height, width, 3), np.float64)
+        aux = np.zeros((height, width, 4), np.float32)
+        normal = np.zeros((height, width, 3), np.float32)
+        tiles = list(_tiles(width, height, tile))
+        target = self.target(min(tile, width), min(tile, height))
+        for done, (x, y, w, h) in enumerate(tiles, start=1):
+            for sample in range(samples):
+                self.draw(scene, width, height, (x, y, w, h), target, _jitter(sample))
+                outputs = [_read(target, i, w, h) for i in range(3)]
+                colour[y:y + h, x:x + w] += outputs[0][..., :3]
+                if sample == 0:  # AOVs come from the pixel centre's ray
+                    aux[y:y + h, x:x + w] = outputs[1]
+                    normal[y:y + h, x:x + w] = outputs[2][..., :3]
+            self.ctx.finish()
+            if progress:
+                progress(done, len(tiles))
+        error = self.ctx.error
+        if error != "GL_NO_ERROR":
+            raise RuntimeError(f"OpenGL error after rendering: {error}")
+        depth = np.where(aux[..., 0] < 0.0, np.inf, aux[..., 0]).astype(np.float32)
+        return Frame(color=(colour / samples).astype(np.float32), depth=depth,
+                     steps=aux[..., 1].astype(np.int32), de_evals=aux[..., 2].astype(np.int32),
+                     iterations=aux[..., 3].astype(np.int32), normal=normal)
+
+
+def _tiles(width: int, height: int, tile: int) -> Iterator[tuple[int, int, int, int]]:
+    for y in range(0, height, tile):
+        for x in range(0, width, tile):
+            yield x, y, min(tile, width - x), min(tile, height - y)
+
+
+def _read(target: moderngl.Framebuffer, attachment: int, w: int, h: int) -> np.ndarray:
+    raw = target.read(viewport=(0, 0, w, h), components=4, attachment=attachment, dtype="f4")
+    return np.frombuffer(raw, np.float32).reshape(h, w, 4)[::-1]  # GL rows run bottom-up
+
+
+def _jitter(sample: int) -> tuple[float, float]:
+    """Sub-pixel offsets from the R2 low-discrepancy sequence; sample 0 is the pixel centre."""
+    if sample == 0:
+        return (0.0, 0.0)
+    g = 1.32471795724474602596  # plastic number
+    return ((sample / g) % 1.0 - 0.5, (sample / (g * g)) % 1.0 - 0.5)
+
+
+def _camera_uniforms(camera) -> dict[str, object]:
+    position = np.asarray(camera["position"], np.float64)
+    forward = np.asarray(camera["target"], np.float64) - position
+    forward /= np.linalg.norm(forward)
+    right = np.cross(forward, np.asarray(camera["up"], np.float64))
+    right /= np.linalg.norm(right)
+    up = np.cross(right, forward)
+    return {
+        "u_cam_pos": tuple(position), "u_cam_forward": tuple(forward), "u_cam_right": tuple(right),
+        "u_cam_up": tuple(up), "u_world_up": tuple(np.asarray(camera["up"]) / np.linalg.norm(camera["up"])), "u_tan_half_fov": math.tan(math.radians(camera["fov"]) / 2.0),
+    }

@@ -1,0 +1,162 @@
+"""The Scene: one validated value holding everything a render needs. The GUI edits only this.
+
+Its schema comes from the shader declarations (fractal parameters, effects, the lighting, colouring and
+quality sections) plus two engine tables declared here: the camera, and the renderer's own settings.
+Every value is checked on the way in; a problem is one line naming the file and the key.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+from typing import Any, Mapping
+
+from . import catalog
+from .declarations import Param, Unit, ValueProblem
+
+SHADER_SECTIONS = ("lighting", "colouring", "quality")
+
+CAMERA = Unit("section", "camera", "<engine>", "Where the eye is and what it looks at", params=(
+    Param("position", "vec3", (0.0, 0.0, 3.0), help="Eye position"),
+    Param("target", "vec3", (0.0, 0.0, 0.0), help="Point the eye looks at"),
+    Param("up", "vec3", (0.0, 1.0, 0.0), help="Which way is up on screen"),
+    Param("fov", "float", 45.0, 1.0, 170.0, help="Vertical field of view, degrees"),
+))
+
+# Quality knobs that are renderer passes, not shader code.
+RENDER_SETTINGS = (
+    Param("aa", "int", 1, 1, 256, help="Jittered samples per pixel, averaged"),
+)
+
+
+class SceneError(Exception):
+    """A scene that cannot be used, said in one line that names the file and the key."""
+
+
+@dataclass(frozen=True)
+class Scene:
+    fractal: str
+    params: Mapping[str, Any]
+    camera: Mapping[str, Any]
+    lighting: Mapping[str, Any]
+    colouring: Mapping[str, Any]
+    effects: Mapping[str, Mapping[str, Any]]
+    quality: Mapping[str, Any]
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain data (lists, not tuples) for TOML; scene_from_dict(to_dict()) == self."""
+        def plain(table: Mapping[str, Any]) -> dict[str, Any]:
+            return {k: list(v) if isinstance(v, tuple) else v for k, v in table.items()}
+        return {
+            "fractal": self.fractal,
+            "params": plain(self.params),
+            "camera": plain(self.camera),
+            "lighting": plain(self.lighting),
+            "colouring": plain(self.colouring),
+            "effects": {name: plain(values) for name, values in self.effects.items()},
+            "quality": plain(self.quality),
+        }
+
+    def edited(self, section: str, key: str, value: Any) -> Scene:
+        """A copy with one value changed, validated like a file would be."""
+        data = self.to_dict()
+        data[section][key] = value
+        return scene_from_dict(data, "<edit>")
+
+    def with_effect(self, name: str, on: bool) -> Scene:
+        data = self.to_dict()
+        if on:
+            data["effects"].setdefault(name, {})
+        else:
+            data["effects"].pop(name, None)
+        return scene_from_dict(data, "<edit>")
+
+    def with_fractal(self, name: str) -> Scene:
+        """Switch fractal, taking the new one's default parameters."""
+        data = self.to_dict()
+        data["fractal"], data["params"] = name, {}
+        return scene_from_dict(data, "<edit>")
+
+    def with_camera(self, **values: Any) -> Scene:
+        return replace(self, camera={**self.camera, **{k: _check(CAMERA.param(k), v, "<edit>", "camera", k)
+                                                       for k, v in values.items()}})
+
+
+def section_params(name: str) -> tuple[Param, ...]:
+    if name == "camera":
+        return CAMERA.params
+    unit = catalog.sections()[name]
+    return unit.params + (RENDER_SETTINGS if name == "quality" else ())
+
+
+def scene_from_dict(data: Mapping[str, Any], source: str) -> Scene:
+    """Validate plain data (as read from TOML) into a Scene; omitted values take their declared defaults."""
+    _no_unknown(data, ("fractal", "params", "camera", "effects") + SHADER_SECTIONS, source, "")
+    name = data.get("fractal")
+    fractals = catalog.fractals()
+    if not isinstance(name, str):
+        raise SceneError(f"{source}: fractal: expected the name of a fractal ({', '.join(fractals)})")
+    if name not in fractals:
+        raise SceneError(f"{source}: fractal: unknown fractal {name!r} (known: {', '.join(fractals)})")
+    tables = {"params": _table(data, "params", fractals[name].params, source)}
+    for section in ("camera",) + SHADER_SECTIONS:
+        tables[section] = _table(data, section, section_params(section), source)
+    _check_camera(tables["camera"], source)
+    return Scene(fractal=name, effects=_effects(data.get("effects", {}), source), **tables)
+
+
+def _table(data: Mapping[str, Any], section: str, params: tuple[Param, ...], source: str) -> dict[str, Any]:
+    given = data.get(section, {})
+    if not isinstance(given, Mapping):
+        raise SceneError(f"{source}: [{section}]: expected a table, got {type(given).__name__}")
+    _no_unknown(given, tuple(p.key for p in params), source, section)
+    return {p.key: _check(p, given[p.key], source, section, p.key) if p.key in given else p.default
+            for p in params}
+
+
+def _effects(given: Any, source: str) -> dict[str, dict[str, Any]]:
+    if not isinstance(given, Mapping):
+        raise SceneError(f"{source}: [effects]: expected a table of effects")
+    known = catalog.effects()
+    out = {}
+    for name, values in given.items():
+        if name not in known:
+            raise SceneError(f"{source}: [effects] {name}: unknown effect (known: {', '.join(known)})")
+        if values is True:
+            values = {}
+        if values is False:
+            continue
+        if not isinstance(values, Mapping):
+            raise SceneError(f"{source}: [effects] {name}: expected a table of its parameters, or true")
+        out[name] = _table({name: values}, name, known[name].params, source)
+    for name in out:
+        clash = [other for other in known[name].attrs.get("excludes", "").split(",") if other in out]
+        if clash:
+            raise SceneError(f"{source}: [effects] {name}: cannot be combined with {clash[0]}; choose one")
+    return out
+
+
+def _check(param: Param, value: Any, source: str, section: str, key: str) -> Any:
+    try:
+        return param.check(value)
+    except ValueProblem as exc:
+        raise SceneError(f"{source}: [{section}] {key}: {exc}") from None
+
+
+def _no_unknown(given: Mapping[str, Any], known: tuple[str, ...], source: str, section: str) -> None:
+    for key in given:
+        if key not in known:
+            where = f"[{section}] {key}" if section else key
+            raise SceneError(f"{source}: {where}: unknown key (known: {', '.join(known)})")
+
+
+def _check_camera(camera: Mapping[str, Any], source: str) -> None:
+    forward = [t - p for t, p in zip(camera["target"], camera["position"])]
+    length = math.sqrt(sum(c * c for c in forward))
+    if length == 0.0:
+        raise SceneError(f"{source}: [camera] target: must differ from position")
+    up = camera["up"]
+    cross = (up[1] * forward[2] - up[2] * forward[1], up[2] * forward[0] - up[0] * forward[2],
+             up[0] * forward[1] - up[1] * forward[0])
+    if math.sqrt(sum(c * c for c in cross)) <= 1e-9 * length * math.sqrt(sum(c * c for c in up)):
+        raise SceneError(f"{source}: [camera] up: must not be parallel to the view direction (or zero)")

@@ -1,0 +1,89 @@
+"""Compose the fragment shader for a scene: core + the fractal's file + only the effects it asks for.
+
+Compile-time structure (which effects, which normal estimator) goes into #defines and #includes, so a
+new combination is a new program; slider values are uniforms and never change the source. Programs are
+keyed by a hash of the composed source.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import re
+from dataclasses import dataclass
+
+from . import catalog
+from .preprocessor import Composed, compose
+
+GLSL_VERSION = "#version 330 core"
+
+# Glue between the fractal's file and the core: the core only knows scene_de/scene_bound.
+_GLUE = """\
+float scene_de(vec3 p, inout Orbit orbit) {{ return {name}_de(p, orbit); }}
+float scene_bound() {{ return {name}_bound(); }}
+const float SCENE_STEP_FACTOR = {name}_step_factor;"""
+
+
+class ShaderError(Exception):
+    """A GLSL compile or link failure, with driver messages mapped to shaders/FILE:LINE."""
+
+
+@dataclass(frozen=True)
+class FragmentSource:
+    composed: Composed
+    defines: tuple[str, ...]
+
+    @property
+    def text(self) -> str:
+        return self.composed.source
+
+    @property
+    def key(self) -> str:
+        return hashlib.sha256(self.composed.source.encode()).hexdigest()[:16]
+
+
+def structural_defines(scene) -> dict[str, None]:
+    """The #defines a scene implies: FX_<EFFECT> for each effect, <SECTION>_<OPTION>_<CHOICE> for options."""
+    defines: dict[str, None] = {}
+    for name in sorted(scene.effects):
+        defines[f"FX_{name.upper()}"] = None
+    for section_name, unit in catalog.sections().items():
+        values = getattr(scene, section_name)
+        for param in unit.params:
+            if param.define_prefix:
+                defines[param.define_prefix + str(values[param.key]).upper()] = None
+    return defines
+
+
+def fragment_source(scene) -> FragmentSource:
+    defines = structural_defines(scene)
+    lines = [GLSL_VERSION, '#include "core/prelude.glsl"', f'#include "fractals/{scene.fractal}.glsl"',
+             _GLUE.format(name=scene.fractal), '#include "core/library.glsl"']
+    lines += [f'#include "effects/{name}.glsl"' for name in sorted(scene.effects)]
+    lines.append('#include "core/main.glsl"')
+    composed = compose("\n".join(lines) + "\n", "<scene>", _load, defines)
+    files = tuple(name if name.startswith("<") else f"shaders/{name}" for name in composed.files)
+    return FragmentSource(Composed(composed.source, files), tuple(defines))
+
+
+def vertex_source() -> str:
+    return catalog.read_shader("core/fullscreen.vert")
+
+
+def _load(name: str) -> str:
+    return catalog.read_shader(name)
+
+
+# Mesa prints "0:12(5): error: ..."; NVIDIA "0(12) : error ..."; both put the source-string number first.
+_MESSAGE = re.compile(r"^\s*(\d+)\s*[:(]\s*(\d+)\)?(?:\(\d+\))?\s*:?\s*(.*)$")
+
+
+def explain_compile_error(message: str, source: FragmentSource) -> str:
+    """Rewrite a driver log so that each line names shaders/FILE:LINE instead of string:line."""
+    out = []
+    for line in message.splitlines():
+        m = _MESSAGE.match(line)
+        if m:
+            out.append(f"{source.composed.where(int(m.group(1)), int(m.group(2)))}: {m.group(3).strip()}")
+        elif line.strip() and not line.strip().startswith(("GLSL Compiler failed", "fragment_shader", "=")):
+            out.append(line.strip())
+    return "\n".join(out) or message.strip()
