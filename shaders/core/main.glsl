@@ -22,7 +22,7 @@ void main() {
 #endif
         float occlusion = 1.0;
 #ifdef FX_AO
-        occlusion *= ao_sampled(h.p, n, h.t);
+        occlusion *= ao_sampled(h, n);
 #endif
 #ifdef FX_AO_STEPS
         occlusion *= ao_from_steps(h.steps);

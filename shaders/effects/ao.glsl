@@ -3,12 +3,14 @@ uniform int ao_samples;    // @param min=1 max=32 default=5 "DE samples along th
 uniform float ao_radius;   // @param min=0.001 max=1 default=0.06 "Farthest sample, as a fraction of the ray length (scale-free)"
 uniform float ao_strength; // @param min=0 max=4 default=1 "How dark occluded creases get"
 
-float ao_sampled(vec3 p, vec3 n, float t) {
-    float radius = ao_radius * t;
+// An unoccluded surface has DE = d0 + height at each tap, d0 being the DE at the hit itself.
+float ao_sampled(Hit h, vec3 n) {
+    float radius = ao_radius * h.t;
     float occluded = 0.0, weight = 1.0, total = 0.0;
     for (int i = 1; i <= ao_samples; i++) {
         float height = radius * float(i) / float(ao_samples);
-        occluded += weight * clamp((height - de(p + n * height)) / height, 0.0, 1.0);
+        float expected = height + max(h.d, 0.0);
+        occluded += weight * clamp((expected - de(h.p + n * height)) / height, 0.0, 1.0);
         total += weight;
         weight *= 0.6;
     }

@@ -1,6 +1,6 @@
 // @fractal "Power-n Mandelbulb (White and Nylander's triplex power), z -> z^n + c"
 // DE: 0.5 log(r) r / dr with the scalar running derivative dr -> n r^(n-1) dr + 1.
-// Step factor 1: the reference lower-bound test finds no overestimate at the declared defaults.
+// Step factor 1, though the DE is not strictly a lower bound: see LOWER_BOUND in reference/mandelbulb.py.
 uniform float mandelbulb_power;      // @param min=2 max=16 default=8 group=Shape "Exponent n of the triplex power"
 uniform int mandelbulb_iterations;   // @param min=1 max=64 default=12 group=Shape "Iterations of z -> z^n + c"
 uniform float mandelbulb_bailout;    // @param min=2 max=64 default=4 group=Shape "Escape radius"

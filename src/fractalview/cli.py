@@ -19,14 +19,14 @@ from .scene import SceneError
 from .shader_build import ShaderError
 
 USER_ERRORS = (SceneError, OutputError, ShaderError, ContextError, PreprocessError, DeclarationError)
-SUBCOMMANDS = ("render", "list")
+SUBCOMMANDS = ("render", "list", "bench")
 
 
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     try:
         if argv and argv[0] in SUBCOMMANDS:
-            return {"render": _render, "list": _list}[argv[0]](argv[1:])
+            return {"render": _render, "list": _list, "bench": _bench}[argv[0]](argv[1:])
         return _explore(argv)
     except USER_ERRORS as exc:
         print(f"fractalview: error: {exc}", file=sys.stderr)
@@ -106,6 +106,22 @@ def _print_unit(name: str, help_text: str, params: tuple[Param, ...]) -> None:
     for p in params:
         default = ",".join(f"{v:g}" for v in p.default) if p.type == "vec3" else p.default
         print(f"      {p.key:<14} {p.type:<6} {p.describe_range():<16} default {default!s:<12} {p.help}")
+
+
+def _bench(argv: list[str]) -> int:
+    parser = argparse.ArgumentParser(prog="fractalview bench", description="Measure what quality costs.")
+    parser.add_argument("which", choices=["effects"], help="effects: each effect alone against the bare scene")
+    parser.add_argument("--fractal", action="append", help="only this fractal (repeatable)")
+    parser.add_argument("--size", type=_size, default=(640, 360), metavar="WxH", help="default 640x360")
+    parser.add_argument("--runs", type=int, default=5, help="timed frames per variant (median)")
+    parser.add_argument("--out", type=Path, default=Path("docs"), help="folder for the report (default docs/)")
+    args = parser.parse_args(argv)
+    from .bench import effects
+
+    unknown = [f for f in args.fractal or [] if f not in catalog.fractals()]
+    if unknown:
+        raise SceneError(f"--fractal: unknown fractal {unknown[0]!r} (known: {', '.join(catalog.fractals())})")
+    return effects.run(args.fractal, *args.size, args.runs, args.out)
 
 
 def _explore(argv: list[str]) -> int:

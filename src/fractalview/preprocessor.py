@@ -4,8 +4,8 @@ It resolves what the driver's preprocessor cannot: files. It also evaluates #ifd
 source handed to the driver holds only the code a scene asked for (an effect that is off is not in the
 text at all). Expression conditionals (#if, #elif) are refused: every switch here is a plain name.
 
-Each file gets a GLSL source-string number; a `#line L N` marker is written wherever the output stops
-following its input line by line, so a driver message "N:L(col): ..." maps back to file N, line L.
+Each file gets a number N; a `#line` marker is written wherever the output stops following its input
+line by line, so a driver message about a line maps back to file N, line L (see LINE_BASE).
 A file is spliced in at most once (include-once), so shared helpers may be included from anywhere.
 """
 
@@ -18,6 +18,10 @@ from typing import Callable, Mapping
 _DIRECTIVE = re.compile(r"^\s*#\s*(\w+)\s*(.*?)\s*$")
 _INCLUDE_ARG = re.compile(r'^"([^"]+)"$')
 
+# Some drivers (Mesa) report every message as source string 0, ignoring #line's second number; so the
+# line number itself carries the file too: #line N*LINE_BASE+L N marks line L of file N.
+LINE_BASE = 100000
+
 
 class PreprocessError(Exception):
     """A problem in the shader sources, reported as one line naming file:line."""
@@ -29,6 +33,8 @@ class Composed:
     files: tuple[str, ...]  # index = GLSL source-string number used in #line markers
 
     def where(self, string_number: int, line: int) -> str:
+        if line >= LINE_BASE:
+            string_number, line = divmod(line, LINE_BASE)
         if 0 <= string_number < len(self.files):
             return f"{self.files[string_number]}:{line}"
         return f"<source {string_number}>:{line}"
@@ -63,7 +69,7 @@ class _State:
 
     def emit(self, text: str, file_no: int, line_no: int) -> None:
         if self.next_pos != (file_no, line_no):
-            self.out.append(f"#line {line_no} {file_no}\n")
+            self.out.append(f"#line {file_no * LINE_BASE + line_no} {file_no}\n")
         self.out.append(text + "\n")
         self.next_pos = (file_no, line_no + 1)
 

@@ -23,13 +23,13 @@ class Renderer:
     def __init__(self, ctx: moderngl.Context | None = None):
         self.ctx = ctx or get_context()
         self._programs: dict[str, tuple[moderngl.Program, moderngl.VertexArray]] = {}
-        self._targets: dict[tuple[int, int], moderngl.Framebuffer] = {}
+        self._targets: dict[tuple, moderngl.Framebuffer] = {}
         self.compilations = 0  # programs compiled so far: a slider drag must not add to this
 
     # --- programs -------------------------------------------------------------------------------
 
-    def program(self, scene: Scene) -> tuple[moderngl.Program, moderngl.VertexArray]:
-        source = fragment_source(scene)
+    def program(self, scene: Scene, entry: str = "core/main.glsl") -> tuple[moderngl.Program, moderngl.VertexArray]:
+        source = fragment_source(scene, entry)
         cached = self._programs.get(source.key)
         if cached is None:
             try:
@@ -109,6 +109,39 @@ class Renderer:
         return Frame(color=(colour / samples).astype(np.float32), depth=depth,
                      steps=aux[..., 1].astype(np.int32), de_evals=aux[..., 2].astype(np.int32),
                      iterations=aux[..., 3].astype(np.int32), normal=normal)
+
+
+    def _probe_target(self, width: int, height: int) -> moderngl.Framebuffer:
+        # Kept, not released: releasing the bound framebuffer leaves GL_INVALID_OPERATION behind on Mesa.
+        key = ("probe", width, height)
+        if key not in self._targets:
+            self._targets[key] = self.ctx.framebuffer(color_attachments=[self.ctx.texture((width, height), 4, dtype="f4")])
+        return self._targets[key]
+
+    def probe(self, scene: Scene, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The shader's DE and iteration count at each of N points (N x 3), as float32 and int32 arrays."""
+        points = np.asarray(points, np.float32).reshape(-1, 3)
+        count = len(points)
+        width = min(count, 1024)
+        height = -(-count // width)
+        texels = np.zeros((height * width, 4), np.float32)
+        texels[:count, :3] = points
+        texture = self.ctx.texture((width, height), 4, texels.tobytes(), dtype="f4")
+        texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
+        target = self._probe_target(width, height)
+        try:
+            program, vao = self.program(scene, "core/probe.glsl")
+            self.set_uniforms(program, scene, width, height)
+            texture.use(0)
+            program["u_probe_points"].value = 0
+            target.use()
+            self.ctx.viewport = (0, 0, width, height)
+            vao.render(moderngl.TRIANGLES, vertices=3)
+            raw = np.frombuffer(target.read(viewport=(0, 0, width, height), components=4, dtype="f4"),
+                                np.float32).reshape(-1, 4)[:count]
+        finally:
+            texture.release()
+        return raw[:, 0].copy(), raw[:, 1].astype(np.int32)
 
 
 def _tiles(width: int, height: int, tile: int) -> Iterator[tuple[int, int, int, int]]:

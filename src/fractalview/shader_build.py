@@ -54,12 +54,13 @@ def structural_defines(scene) -> dict[str, None]:
     return defines
 
 
-def fragment_source(scene) -> FragmentSource:
+def fragment_source(scene, entry: str = "core/main.glsl") -> FragmentSource:
+    """The composed fragment shader; `entry` is the file holding main() (core/probe.glsl: the DE probe)."""
     defines = structural_defines(scene)
     lines = [GLSL_VERSION, '#include "core/prelude.glsl"', f'#include "fractals/{scene.fractal}.glsl"',
              _GLUE.format(name=scene.fractal), '#include "core/library.glsl"']
     lines += [f'#include "effects/{name}.glsl"' for name in sorted(scene.effects)]
-    lines.append('#include "core/main.glsl"')
+    lines.append(f'#include "{entry}"')
     composed = compose("\n".join(lines) + "\n", "<scene>", _load, defines)
     files = tuple(name if name.startswith("<") else f"shaders/{name}" for name in composed.files)
     return FragmentSource(Composed(composed.source, files), tuple(defines))

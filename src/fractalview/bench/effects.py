@@ -1,0 +1,80 @@
+"""`fractalview bench effects`: the frame time of each effect alone against the bare scene, the size of
+the composed shader, and the DE evaluations per pixel. Writes docs/effects.md and docs/effects.csv."""
+
+from __future__ import annotations
+
+import csv
+import io
+from pathlib import Path
+
+from .. import catalog
+from ..paths import scenes_dir
+from ..renderer import Renderer
+from ..scene import Scene
+from ..scene_io import load_scene
+from ..shader_build import fragment_source
+from .timing import frame_seconds, machine_description
+
+
+def bare(scene: Scene) -> Scene:
+    for effect in list(scene.effects):
+        scene = scene.with_effect(effect, False)
+    return scene
+
+
+def variants(scene: Scene) -> list[tuple[str, Scene]]:
+    """The bare scene, each effect alone, each normal estimator, and the scene as its file has it."""
+    base = bare(scene)
+    out = [("bare", base)]
+    out += [(name, base.with_effect(name, True)) for name in catalog.effects()]
+    out += [(f"normals={c}", base.edited("quality", "normals", c))
+            for c in catalog.sections()["quality"].param("normals").choices if c != base.quality["normals"]]
+    out.append(("scene as saved", scene))
+    return out
+
+
+def measure(renderer: Renderer, fractals: list[str], width: int, height: int, runs: int) -> list[dict]:
+    rows = []
+    for fractal in fractals:
+        scene = load_scene(scenes_dir() / f"{fractal}.toml")
+        bare_time = None
+        for label, variant in variants(scene):
+            seconds = frame_seconds(renderer, variant, width, height, runs)
+            frame = renderer.render(variant, width, height)
+            bare_time = bare_time or seconds
+            rows.append({
+                "fractal": fractal, "variant": label, "ms": round(seconds * 1000, 1),
+                "ratio_to_bare": round(seconds / bare_time, 3),
+                "de_evals_per_pixel": round(float(frame.de_evals.mean()), 2),
+                "shader_bytes": len(fragment_source(variant).text.encode()),
+            })
+            print(f"  {fractal:<12} {label:<22} {seconds * 1000:8.1f} ms")
+    return rows
+
+
+def write(rows: list[dict], folder: Path, header: str) -> None:
+    folder.mkdir(parents=True, exist_ok=True)
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=list(rows[0]))
+    writer.writeheader()
+    writer.writerows(rows)
+    (folder / "effects.csv").write_text(buffer.getvalue())
+    lines = [header, "", "| fractal | variant | ms per frame | x bare | DE evals / pixel | shader bytes |",
+             "|---|---|---:|---:|---:|---:|"]
+    lines += [f"| {r['fractal']} | {r['variant']} | {r['ms']} | {r['ratio_to_bare']} | "
+              f"{r['de_evals_per_pixel']} | {r['shader_bytes']} |" for r in rows]
+    (folder / "effects.md").write_text("\n".join(lines) + "\n")
+
+
+def run(fractals: list[str] | None, width: int, height: int, runs: int, folder: Path) -> int:
+    renderer = Renderer()
+    fractals = fractals or list(catalog.fractals())
+    print(f"effects benchmark at {width}x{height}, median of {runs} after a warm-up")
+    rows = measure(renderer, fractals, width, height, runs)
+    header = (f"# What each effect costs\n\nEach row is the fractal's scene with only that effect on (or as "
+              f"saved), rendered at {width}x{height}: median of {runs} frames after a warm-up, perf_counter "
+              f"around the draws plus ctx.finish(). 'x bare' is the ratio to the bare scene measured in the "
+              f"same run. Machine: {machine_description(renderer)}.\n\nRerun: `fractalview bench effects`.")
+    write(rows, folder, header)
+    print(f"wrote {folder / 'effects.md'} and {folder / 'effects.csv'}")
+    return 0

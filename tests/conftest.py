@@ -1,0 +1,46 @@
+"""Test tiers: pure-Python tests need nothing; GL tests share one headless EGL context per session
+and check for GL errors around each test."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import fractalview
+from fractalview import catalog
+from fractalview.paths import scenes_dir
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+@pytest.fixture(scope="session")
+def renderer():
+    return fractalview.default_renderer()
+
+
+@pytest.fixture(autouse=True)
+def _gl_error_check(request):
+    if "renderer" not in request.fixturenames:
+        yield
+        return
+    ctx = request.getfixturevalue("renderer").ctx
+    ctx.error  # clear anything left from before
+    yield
+    assert ctx.error == "GL_NO_ERROR"
+
+
+def scene_of(name: str):
+    return fractalview.load_scene(scenes_dir() / f"{name}.toml")
+
+
+def fractal_names() -> list[str]:
+    return list(catalog.fractals())
+
+
+def assert_finite_frame(frame) -> None:
+    assert np.isfinite(frame.color).all(), "NaN/Inf in colour"
+    assert not np.isnan(frame.depth).any(), "NaN in depth"
+    assert np.isfinite(frame.depth[frame.hit]).all()
+    assert np.isfinite(frame.normal).all(), "NaN/Inf in normals"

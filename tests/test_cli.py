@@ -1,0 +1,84 @@
+"""The command line as a user runs it: a real process, its exit status, its files and its one-line errors."""
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from fractalview import catalog
+from conftest import ROOT
+
+
+def run(*args, cwd=None):
+    return subprocess.run([sys.executable, "-m", "fractalview", *map(str, args)], capture_output=True,
+                          text=True, cwd=cwd, timeout=120)
+
+
+def test_render_writes_a_png_that_reproduces_itself(tmp_path):
+    first, again = tmp_path / "m.png", tmp_path / "again.png"
+    result = run("render", ROOT / "scenes/menger.toml", "-o", first, "--size", "32x18")
+    assert result.returncode == 0, result.stderr
+    assert f"wrote {first}" in result.stdout
+    assert Image.open(first).size == (32, 18)
+    assert run("render", first, "-o", again, "--size", "32x18").returncode == 0
+    a, b = (np.asarray(Image.open(p), np.int16) for p in (first, again))
+    assert np.abs(a - b).max() <= 1
+
+
+def test_existing_output_is_kept_unless_overwrite(tmp_path):
+    out = tmp_path / "m.png"
+    out.write_bytes(b"precious")
+    result = run("render", ROOT / "scenes/menger.toml", "-o", out, "--size", "8x8")
+    assert result.returncode == 2 and "already exists (pass --overwrite" in result.stderr
+    assert out.read_bytes() == b"precious"
+    assert run("render", ROOT / "scenes/menger.toml", "-o", out, "--size", "8x8", "--overwrite").returncode == 0
+    assert out.read_bytes().startswith(b"\x89PNG")
+
+
+@pytest.mark.parametrize("text, message", [
+    ('fractal = "nope"\n', "fractal: unknown fractal 'nope'"),
+    ('fractal = "menger"\n[params]\nsize = 1\n', "[params] size: unknown key"),
+    ('fractal = "menger"\n[params]\niterations = "five"\n', "[params] iterations: expected a number"),
+    ('fractal = "menger"\n[params]\niterations = 99\n', "[params] iterations: 99 is above the maximum 12"),
+    ('fractal = "menger"\n[camera]\nfov = nan\n', "[camera] fov: expected a finite number"),
+    ('fractal = "menger"\n[lighting]\nambient = inf\n', "[lighting] ambient: expected a finite number"),
+    ('fractal = "menger\n', "malformed TOML"),
+])
+def test_bad_scene_is_one_line_and_exit_2(tmp_path, text, message):
+    scene = tmp_path / "bad.toml"
+    scene.write_text(text)
+    result = run("render", scene, "-o", tmp_path / "x.png", "--size", "8x8")
+    assert result.returncode == 2
+    assert result.stderr.count("\n") == 1 and "Traceback" not in result.stderr
+    assert str(scene) in result.stderr and message in result.stderr
+    assert not (tmp_path / "x.png").exists()
+
+
+def test_unwritable_folder_is_one_line(tmp_path):
+    # sysfs refuses new files even to root; a 0500 folder does so for everyone else.
+    folder = Path("/sys") if os.geteuid() == 0 else tmp_path / "ro"
+    folder.mkdir(mode=0o500, exist_ok=True)
+    result = run("render", ROOT / "scenes/menger.toml", "-o", folder / "x.png", "--size", "8x8")
+    assert result.returncode == 2 and "cannot write in" in result.stderr
+    assert result.stderr.count("\n") == 1
+
+
+def test_missing_folder_and_bad_size(tmp_path):
+    result = run("render", ROOT / "scenes/menger.toml", "-o", tmp_path / "no/such/x.png", "--size", "8x8")
+    assert result.returncode == 2 and "does not exist" in result.stderr
+    result = run("render", ROOT / "scenes/menger.toml", "-o", tmp_path / "x.png", "--size", "big")
+    assert result.returncode == 2 and "expected WIDTHxHEIGHT" in result.stderr
+
+
+def test_list_shows_every_fractal_and_effect_with_parameters():
+    result = run("list")
+    assert result.returncode == 0
+    for name, unit in {**catalog.fractals(), **catalog.effects()}.items():
+        assert f"  {name}: {unit.help}" in result.stdout
+        for param in unit.params:
+            assert param.key in result.stdout and param.help in result.stdout
+    assert "power          float  2..16            default 8.0" in result.stdout
