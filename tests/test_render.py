@@ -121,3 +121,18 @@ def test_compile_error_names_the_file_and_line(renderer, monkeypatch):
     line = next(i for i, l in enumerate(original("fractals/menger.glsl").splitlines(), 1) if "float scale = 1.0;" in l)
     with pytest.raises(ShaderError, match=rf"shaders/fractals/menger.glsl:{line}: .*undefined_symbol"):
         renderer.program(scene_of("menger"))
+
+
+def test_de_evaluations_are_counted_by_stage(renderer):
+    scene = bare("menger").with_effect("ao", True).with_effect("soft_shadows", True)
+    frame = renderer.render(scene, W, H)
+    march, normal, shadows, occlusion = np.moveaxis(frame.stage_evals, 2, 0)
+    assert np.array_equal(frame.stage_evals.sum(axis=2), frame.de_evals)
+    assert np.array_equal(march, frame.steps)
+    assert (normal[frame.hit] == 4).all() and (normal[~frame.hit] == 0).all()
+    assert (occlusion[frame.hit] == scene.effects["ao"]["samples"]).all()
+    assert shadows[frame.hit].mean() > 1 and (shadows[~frame.hit] == 0).all()
+    central = renderer.render(scene.edited("quality", "normals", "central"), W, H)
+    assert (central.stage_evals[..., 1][central.hit] == 6).all()
+    # The sponge runs a fixed number of folds per DE evaluation, so iterations count exactly.
+    assert np.array_equal(frame.iterations, scene.params["iterations"] * frame.de_evals)

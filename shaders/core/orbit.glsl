@@ -10,6 +10,8 @@ struct Orbit {
 float orbit_trap_distance(vec3 z); // defined in effects/orbit_trap.glsl
 #endif
 
+int g_fractal_iterations = 0; // every iteration of every DE evaluation of this pixel (an AOV)
+
 Orbit orbit_start() {
     return Orbit(0, 0.0, 2.0, SAFE_HUGE);
 }
@@ -17,6 +19,7 @@ Orbit orbit_start() {
 // Call once per iteration with the new z.
 void orbit_step(inout Orbit orbit, vec3 z) {
     orbit.iterations += 1;
+    g_fractal_iterations += 1;
     orbit.radius = length(z);
 #ifdef FX_ORBIT_TRAP
     orbit.trap = min(orbit.trap, orbit_trap_distance(z));

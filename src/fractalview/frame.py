@@ -13,8 +13,11 @@ class Frame:
     depth: np.ndarray     # float32 H x W, ray length to the hit, +inf where the ray missed
     steps: np.ndarray     # int32 H x W, march steps of the primary ray
     de_evals: np.ndarray  # int32 H x W, every DE evaluation of the pixel (march, normals, AO, shadows)
-    iterations: np.ndarray  # int32 H x W, fractal iterations at the hit
+    iterations: np.ndarray  # int32 H x W, fractal iterations summed over all the pixel's DE evaluations
     normal: np.ndarray    # float32 H x W x 3, unit surface normal, 0 where the ray missed
+    stage_evals: np.ndarray  # int32 H x W x 4, DE evaluations by stage: march, normal, shadows, occlusion
+
+    STAGES = ("march", "normal", "shadows", "occlusion")
 
     @property
     def hit(self) -> np.ndarray:

@@ -15,6 +15,7 @@ from .frame import Frame
 from .scene import Scene
 from .shader_build import ShaderError, explain_compile_error, fragment_source, vertex_source
 
+OUTPUTS = 4  # colour, aux, normal, stage evaluations: the outputs of core/main.glsl
 DEFAULT_TILE = 256  # pixels per tile side: about 30 ms per draw on llvmpipe
 ProgressCallback = Callable[[int, int], None]
 
@@ -59,10 +60,10 @@ class Renderer:
     # --- drawing --------------------------------------------------------------------------------
 
     def target(self, width: int, height: int) -> moderngl.Framebuffer:
-        """An offscreen framebuffer with the three float outputs of core/main.glsl."""
+        """An offscreen framebuffer with the float outputs of core/main.glsl."""
         key = (width, height)
         if key not in self._targets:
-            attachments = [self.ctx.texture((width, height), 4, dtype="f4") for _ in range(3)]
+            attachments = [self.ctx.texture((width, height), 4, dtype="f4") for _ in range(OUTPUTS)]
             self._targets[key] = self.ctx.framebuffer(color_attachments=attachments)
         return self._targets[key]
 
@@ -89,16 +90,18 @@ class Renderer:
         colour = np.zeros((height, width, 3), np.float64)
         aux = np.zeros((height, width, 4), np.float32)
         normal = np.zeros((height, width, 3), np.float32)
+        stages = np.zeros((height, width, 4), np.float32)
         tiles = list(_tiles(width, height, tile))
         target = self.target(min(tile, width), min(tile, height))
         for done, (x, y, w, h) in enumerate(tiles, start=1):
             for sample in range(samples):
                 self.draw(scene, width, height, (x, y, w, h), target, _jitter(sample))
-                outputs = [_read(target, i, w, h) for i in range(3)]
+                outputs = [_read(target, i, w, h) for i in range(OUTPUTS)]
                 colour[y:y + h, x:x + w] += outputs[0][..., :3]
                 if sample == 0:  # AOVs come from the pixel centre's ray
                     aux[y:y + h, x:x + w] = outputs[1]
                     normal[y:y + h, x:x + w] = outputs[2][..., :3]
+                    stages[y:y + h, x:x + w] = outputs[3]
             self.ctx.finish()
             if progress:
                 progress(done, len(tiles))
@@ -108,7 +111,8 @@ class Renderer:
         depth = np.where(aux[..., 0] < 0.0, np.inf, aux[..., 0]).astype(np.float32)
         return Frame(color=(colour / samples).astype(np.float32), depth=depth,
                      steps=aux[..., 1].astype(np.int32), de_evals=aux[..., 2].astype(np.int32),
-                     iterations=aux[..., 3].astype(np.int32), normal=normal)
+                     iterations=aux[..., 3].astype(np.int32), normal=normal,
+                     stage_evals=stages.astype(np.int32))
 
 
     def _probe_target(self, width: int, height: int) -> moderngl.Framebuffer:

@@ -46,6 +46,8 @@ def measure(renderer: Renderer, fractals: list[str], width: int, height: int, ru
                 "fractal": fractal, "variant": label, "ms": round(seconds * 1000, 1),
                 "ratio_to_bare": round(seconds / bare_time, 3),
                 "de_evals_per_pixel": round(float(frame.de_evals.mean()), 2),
+                **{f"{stage}_evals": round(float(frame.stage_evals[..., i].mean()), 2)
+                   for i, stage in enumerate(frame.STAGES)},
                 "shader_bytes": len(fragment_source(variant).text.encode()),
             })
             print(f"  {fractal:<12} {label:<22} {seconds * 1000:8.1f} ms")
@@ -59,10 +61,11 @@ def write(rows: list[dict], folder: Path, header: str) -> None:
     writer.writeheader()
     writer.writerows(rows)
     (folder / "effects.csv").write_text(buffer.getvalue())
-    lines = [header, "", "| fractal | variant | ms per frame | x bare | DE evals / pixel | shader bytes |",
-             "|---|---|---:|---:|---:|---:|"]
+    lines = [header, "", "| fractal | variant | ms per frame | x bare | DE evals / pixel "
+             "(march + normal + shadows + occlusion) | shader bytes |", "|---|---|---:|---:|---:|---:|"]
     lines += [f"| {r['fractal']} | {r['variant']} | {r['ms']} | {r['ratio_to_bare']} | "
-              f"{r['de_evals_per_pixel']} | {r['shader_bytes']} |" for r in rows]
+              f"{r['de_evals_per_pixel']} ({r['march_evals']} + {r['normal_evals']} + {r['shadows_evals']} + "
+              f"{r['occlusion_evals']}) | {r['shader_bytes']} |" for r in rows]
     (folder / "effects.md").write_text("\n".join(lines) + "\n")
 
 
