@@ -64,3 +64,16 @@ def test_menger_reference_matches_digit_membership():
     points = np.random.default_rng(0).uniform(-1.1, 1.1, (50000, 3))
     params = dict(scene_of("menger").params)
     assert np.array_equal(ref.inside(points, params), ref.inside_by_digits(points, params["iterations"]))
+
+
+@pytest.mark.parametrize("name", fractal_names())
+def test_nothing_of_the_set_lies_outside_its_bound(renderer, name):
+    ref, scene = reference(name), scene_of(name)
+    params = dict(scene.params)
+    rng = np.random.default_rng(8)
+    directions = rng.normal(size=(20000, 3))
+    directions /= np.linalg.norm(directions, axis=1, keepdims=True)
+    radii = ref.bound(params) * rng.uniform(1.0, 1.5, (20000, 1))
+    assert not ref.inside(directions * radii, params).any()
+    shader_bound = renderer.probe_bound(scene)
+    assert abs(shader_bound - ref.bound(params)) <= 1e-5 * ref.bound(params), "shader and reference bounds differ"

@@ -51,10 +51,14 @@ def _render(argv: list[str]) -> int:
     parser.add_argument("-o", "--output", required=True, help="PNG to write (the scene is embedded)")
     parser.add_argument("--size", type=_size, default=(1280, 720), metavar="WxH", help="default 1280x720")
     parser.add_argument("--overwrite", action="store_true", help="replace OUTPUT if it exists")
+    parser.add_argument("--quality", metavar="PRESET", help="apply a quality preset: draft, preview or final")
     args = parser.parse_args(argv)
     from . import load_scene, render, save_png
+    from .presets import with_preset
 
     scene = load_scene(args.scene)
+    if args.quality:
+        scene = with_preset(scene, args.quality)
     output = Path(args.output)
     if output.exists() and not args.overwrite:  # fail before the render, not after it
         raise OutputError(f"{output}: already exists (pass --overwrite to replace it)")
@@ -110,18 +114,26 @@ def _print_unit(name: str, help_text: str, params: tuple[Param, ...]) -> None:
 
 def _bench(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(prog="fractalview bench", description="Measure what quality costs.")
-    parser.add_argument("which", choices=["effects"], help="effects: each effect alone against the bare scene")
+    parser.add_argument("which", choices=["effects", "accuracy"],
+                        help="effects: each effect alone against the bare scene; accuracy: every quality knob "
+                             "swept against a converged reference")
     parser.add_argument("--fractal", action="append", help="only this fractal (repeatable)")
-    parser.add_argument("--size", type=_size, default=(640, 360), metavar="WxH", help="default 640x360")
-    parser.add_argument("--runs", type=int, default=5, help="timed frames per variant (median)")
+    parser.add_argument("--size", type=_size, default=None, metavar="WxH",
+                        help="default 640x360 (effects), 320x180 (accuracy)")
+    parser.add_argument("--runs", type=int, default=None, help="timed frames per variant, median (default 5, 3)")
+    parser.add_argument("--full", action="store_true", help="accuracy: a wider sweep (takes longer)")
     parser.add_argument("--out", type=Path, default=Path("docs"), help="folder for the report (default docs/)")
     args = parser.parse_args(argv)
-    from .bench import effects
-
     unknown = [f for f in args.fractal or [] if f not in catalog.fractals()]
     if unknown:
         raise SceneError(f"--fractal: unknown fractal {unknown[0]!r} (known: {', '.join(catalog.fractals())})")
-    return effects.run(args.fractal, *args.size, args.runs, args.out)
+    if args.which == "effects":
+        from .bench import effects
+
+        return effects.run(args.fractal, *(args.size or (640, 360)), args.runs or 5, args.out)
+    from .bench import accuracy
+
+    return accuracy.run(args.fractal, *(args.size or (320, 180)), args.runs or 3, args.full, args.out)
 
 
 def _explore(argv: list[str]) -> int:

@@ -145,7 +145,13 @@ class Renderer:
                                 np.float32).reshape(-1, 4)[:count]
         finally:
             texture.release()
+        self._last_probe_bound = float(raw[0, 3])
         return raw[:, 0].copy(), raw[:, 1].astype(np.int32)
+
+    def probe_bound(self, scene: Scene) -> float:
+        """The shader's scene_bound() for this scene (to check it against the reference's)."""
+        self.probe(scene, np.zeros((1, 3)))
+        return self._last_probe_bound
 
 
 def _tiles(width: int, height: int, tile: int) -> Iterator[tuple[int, int, int, int]]:
