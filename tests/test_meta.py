@@ -22,8 +22,11 @@ def test_fractal_file_declares_its_contract(name):
     assert unit.params, f"{unit.path} declares no parameters"
     for param in unit.params:
         assert param.help, f"{name}.{param.key} has no help text"
-    for symbol in (f"float {name}_de(vec3 p, inout Orbit orbit)", f"float {name}_bound()",
-                   f"const float {name}_step_factor"):
+    de_signatures = (f"float {name}_de(vec3 p, inout Orbit orbit)", f"real {name}_de(vec3r p, inout Orbit orbit)")
+    assert any(s in text for s in de_signatures), f"{unit.path} lacks {de_signatures[0]} (or its real form)"
+    if "double" in unit.attrs.get("precision", ""):
+        assert de_signatures[1] in text, f"{unit.path} declares double precision but its DE is not in real types"
+    for symbol in (f"float {name}_bound()", f"const float {name}_step_factor"):
         assert symbol in text, f"{unit.path} lacks {symbol}"
     code = "\n".join(line.split("//")[0] for line in text.splitlines())
     assert "march" not in code, f"{unit.path} must not march rays itself: core/march.glsl does"

@@ -34,7 +34,7 @@ void main() {
         stages.w = float(g_de_evals) - stages.x - stages.y - stages.z;
         colour = shade(albedo, n, -rd, visibility, occlusion);
 #ifdef FX_FOG
-        colour = apply_fog(colour, h.t);
+        colour = apply_fog(colour, float(h.t));
 #endif
     } else {
         colour = sky(rd);
@@ -46,7 +46,7 @@ void main() {
     colour = apply_step_tint(colour, h.steps);
 #endif
     out_colour = vec4(encode_srgb(colour), 1.0);
-    out_aux = vec4(h.hit ? h.t : -1.0, float(h.steps), float(g_de_evals), float(g_fractal_iterations));
+    out_aux = vec4(h.hit ? float(h.t) : -1.0, float(h.steps), float(g_de_evals), float(g_fractal_iterations));
     out_normal = vec4(n, 0.0);
     out_stages = stages;
 }

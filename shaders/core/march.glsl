@@ -3,43 +3,43 @@
 // new unbounding sphere does not overlap the last one, step back and continue with omega = 1).
 struct Hit {
     bool hit;
-    float t;       // ray length to the hit (or to where marching stopped)
-    vec3 p;        // the hit point
-    float d;       // the DE there (under the hit epsilon, not zero: surface effects offset by it)
+    real t;        // ray length to the hit (or to where marching stopped)
+    vec3r p;       // the hit point
+    real d;        // the DE there (under the hit epsilon, not zero: surface effects offset by it)
     int steps;     // DE evaluations on the primary ray
     float closest; // smallest DE / t seen along the ray (angular closest approach, for glow)
     Orbit orbit;   // the orbit at the hit, for colouring
 };
 
 // The part of the ray worth marching: inside the bounding sphere (unless disabled) and max_distance.
-bool march_span(vec3 ro, vec3 rd, out vec2 span) {
+bool march_span(vec3r ro, vec3 rd, out vec2r span) {
 #ifdef QUALITY_BOUNDING_NONE
-    span = vec2(0.0, quality_max_distance);
+    span = vec2r(0.0, quality_max_distance);
     return true;
 #else
     if (!sphere_span(ro, rd, scene_bound(), span)) return false;
-    span = vec2(max(span.x, 0.0), min(span.y, quality_max_distance));
+    span = vec2r(max(span.x, 0.0), min(span.y, real(quality_max_distance)));
     return span.y > span.x;
 #endif
 }
 
-Hit march(vec3 ro, vec3 rd) {
-    Hit h = Hit(false, SAFE_HUGE, ro, SAFE_HUGE, 0, SAFE_HUGE, orbit_start());
-    vec2 span;
+Hit march(vec3r ro, vec3 rd) {
+    Hit h = Hit(false, real(SAFE_HUGE), ro, real(SAFE_HUGE), 0, SAFE_HUGE, orbit_start());
+    vec2r span;
     if (!march_span(ro, rd, span)) return h;
     // March from where the ray enters the bound: a far camera then loses no precision in p.
-    float t0 = span.x;
-    float t_end = span.y - t0;
-    vec3 origin = ro + rd * t0;
-    float step_scale = quality_step_factor * SCENE_STEP_FACTOR;
-    float footprint = quality_epsilon * pixel_angle();
-    float omega = quality_relaxation;
-    float previous_d = 0.0, step_length = 0.0;
-    float t = 0.0;
+    real t0 = span.x;
+    real t_end = span.y - t0;
+    vec3r origin = ro + vec3r(rd) * t0;
+    real step_scale = real(quality_step_factor * SCENE_STEP_FACTOR);
+    real footprint = real(quality_epsilon * pixel_angle());
+    real omega = real(quality_relaxation);
+    real previous_d = 0.0, step_length = 0.0;
+    real t = 0.0;
     Orbit orbit = orbit_start();
-    float d = SAFE_HUGE;
+    real d = real(SAFE_HUGE);
     for (int i = 0; i < quality_max_steps; i++) {
-        vec3 p = origin + rd * t;
+        vec3r p = origin + vec3r(rd) * t;
         d = de_with_orbit(p, orbit);
         h.steps += 1;
         bool overshot = omega > 1.0 && abs(d) + previous_d < step_length;
@@ -50,9 +50,9 @@ Hit march(vec3 ro, vec3 rd) {
             step_length = d * step_scale * omega;
         }
         previous_d = abs(d);
-        float eps = max(footprint * (t0 + t), float_resolution(p));
+        real eps = max(footprint * (t0 + t), float_resolution(p));
 #ifdef FX_GLOW
-        h.closest = min(h.closest, max(d, 0.0) / max(t0 + t, eps));
+        h.closest = min(h.closest, float(max(d, 0.0) / max(t0 + t, eps)));
 #endif
         if (!overshot && d < eps) break;
         t += step_length;
@@ -64,7 +64,7 @@ Hit march(vec3 ro, vec3 rd) {
     // A hit, or out of steps while still inside the bound: the ray is crawling along a surface.
     h.hit = true;
     h.t = t0 + t;
-    h.p = origin + rd * t;
+    h.p = origin + vec3r(rd) * t;
     h.d = d;
     h.orbit = orbit;
     return h;

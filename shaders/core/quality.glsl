@@ -9,6 +9,7 @@ uniform float quality_normal_epsilon; // @param min=0.01 max=16 default=0.5 "Nor
 uniform int quality_shadow_steps;   // @param min=4 max=1024 default=64 "March steps of a shadow ray"
 uniform float quality_shadow_epsilon; // @param min=0.01 max=16 default=1 "Shadow ray hit threshold, in pixel footprints at the surface"
 // @option bounding choices=sphere|none default=sphere "March only inside the fractal's bounding sphere, or along the whole ray"
+// @option precision choices=float|double default=float "Working precision of positions and distances (double: deep zooms, for fractals that declare it)"
 // @option normals choices=tetra|central default=tetra "Normal estimator: tetrahedral 4 taps or central differences 6 taps"
 
 // The iteration count a fractal runs: its own parameter, capped by the quality setting.

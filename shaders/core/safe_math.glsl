@@ -30,7 +30,26 @@ vec3 safe_normalize(vec3 v, vec3 fallback) {
     return len > SAFE_TINY ? v / len : fallback;
 }
 
-// Smallest meaningful distance at point p: a few float32 ulps of its coordinates.
-float float_resolution(vec3 p) {
-    return 4.0 * 1.1920929e-7 * max(max(abs(p.x), abs(p.y)), max(abs(p.z), 1e-3));
+// Smallest meaningful distance at point p: a few ulps of its coordinates in the working precision.
+real float_resolution(vec3r p) {
+    return 4.0 * REAL_EPSILON * max(max(abs(p.x), abs(p.y)), max(abs(p.z), real(1e-3)));
 }
+
+#ifdef QUALITY_PRECISION_DOUBLE
+// Double overloads of the helpers double-capable DEs use (the float ones above serve shading).
+double safe_div(double a, double b) {
+    double guarded = abs(b) < double(SAFE_TINY) ? (b < 0.0 ? -double(SAFE_TINY) : double(SAFE_TINY)) : b;
+    return clamp(a / guarded, -double(SAFE_HUGE), double(SAFE_HUGE));
+}
+
+dvec3 safe_normalize(dvec3 v, dvec3 fallback) {
+    double len = length(v);
+    return len > double(SAFE_TINY) ? v / len : fallback;
+}
+
+// log for a double argument, through float: the DEs use it in products (0.5 r log r / dr), where
+// float's relative precision is enough even when the product is tiny.
+double safe_log(double x) {
+    return double(log(max(float(x), SAFE_TINY)));
+}
+#endif

@@ -22,3 +22,17 @@ float fBox(vec3 p, vec3 b) {
     vec3 q = abs(p) - b;
     return length(max(q, 0.0)) + min(max(q.x, max(q.y, q.z)), 0.0);
 }
+
+#ifdef QUALITY_PRECISION_DOUBLE
+// The same in double, for double-capable DEs.
+void pSortDescending(inout dvec3 p) {
+    if (p.x < p.y) p.xy = p.yx;
+    if (p.x < p.z) p.xz = p.zx;
+    if (p.y < p.z) p.yz = p.zy;
+}
+
+double fBox(dvec3 p, dvec3 b) {
+    dvec3 q = abs(p) - b;
+    return length(max(q, 0.0)) + min(max(q.x, max(q.y, q.z)), 0.0);
+}
+#endif

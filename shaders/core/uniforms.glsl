@@ -2,7 +2,7 @@
 uniform vec2 u_resolution;   // size of the whole image in pixels
 uniform vec2 u_tile_origin;  // lower-left pixel of this draw in the whole image (tiles join without seams)
 uniform vec2 u_jitter;       // sub-pixel offset of this anti-aliasing pass, in pixels
-uniform vec3 u_cam_pos;
+uniform vec3r u_cam_pos;       // double under precision = "double": deep zooms need the eye exact
 uniform vec3 u_cam_forward;  // unit vectors of the camera basis
 uniform vec3 u_cam_right;
 uniform vec3 u_cam_up;

@@ -5,12 +5,12 @@ uniform float ao_strength; // @param min=0 max=4 default=1 "How dark occluded cr
 
 // An unoccluded surface has DE = d0 + height at each tap, d0 being the DE at the hit itself.
 float ao_sampled(Hit h, vec3 n) {
-    float radius = ao_radius * h.t;
+    real radius = real(ao_radius) * h.t;
     float occluded = 0.0, weight = 1.0, total = 0.0;
     for (int i = 1; i <= ao_samples; i++) {
-        float height = radius * float(i) / float(ao_samples);
-        float expected = height + max(h.d, 0.0);
-        occluded += weight * clamp((expected - de(h.p + n * height)) / height, 0.0, 1.0);
+        real height = radius * real(i) / real(ao_samples);
+        real expected = height + max(h.d, 0.0);
+        occluded += weight * clamp(float((expected - de(h.p + vec3r(n) * height)) / height), 0.0, 1.0);
         total += weight;
         weight *= 0.6;
     }

@@ -2,6 +2,6 @@
 #include "core/shadow_march.glsl"
 #define HAS_SHADOWS
 
-float light_visibility(vec3 p, vec3 n, vec3 l, float t) {
+float light_visibility(vec3r p, vec3 n, vec3 l, real t) {
     return shadow_march(p, n, l, 0.0, t);
 }

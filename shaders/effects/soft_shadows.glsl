@@ -3,6 +3,6 @@
 #define HAS_SHADOWS
 uniform float soft_shadows_k; // @param min=1 max=256 default=16 "Penumbra factor k: larger is sharper"
 
-float light_visibility(vec3 p, vec3 n, vec3 l, float t) {
+float light_visibility(vec3r p, vec3 n, vec3 l, real t) {
     return shadow_march(p, n, l, soft_shadows_k, t);
 }

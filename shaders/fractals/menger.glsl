@@ -1,4 +1,4 @@
-// @fractal "Menger sponge by folds: abs, sort, scale about a corner, with a rotation between iterations"
+// @fractal precision=float,double "Menger sponge by folds: abs, sort, scale about a corner, with a rotation between iterations"
 // DE: the unit box's exact distance in the folded space divided by scale^n (exact up to that scale).
 // Step factor 1: folds are isometries and the scaling is undone exactly, so the DE is a lower bound.
 uniform int menger_iterations; // @param min=1 max=12 default=5 group=Shape "Levels of holes"
@@ -13,12 +13,13 @@ float menger_bound() {
     return 1.7321 * max(1.0, max(o.x, max(o.y, o.z)));
 }
 
-float menger_de(vec3 p, inout Orbit orbit) {
+// Written in real types: abs, sorting, scaling and a box need no trigonometry, so it runs in double.
+real menger_de(vec3r p, inout Orbit orbit) {
     orbit.degree = menger_scale;
-    mat3 twist = rotation_xyz(menger_rotation);
-    float s = menger_scale;
-    vec3 c = menger_offset * (s - 1.0);
-    float scale = 1.0;
+    mat3r twist = mat3r(rotation_xyz(menger_rotation));
+    real s = real(menger_scale);
+    vec3r c = vec3r(menger_offset) * (s - 1.0);
+    real scale = 1.0;
     int count = iteration_limit(menger_iterations);
     for (int i = 0; i < count; i++) {
         p = abs(p);
@@ -28,7 +29,7 @@ float menger_de(vec3 p, inout Orbit orbit) {
         if (p.z < -0.5 * c.z) p.z += c.z;
         p = twist * p;
         scale *= s;
-        orbit_step(orbit, p);
+        orbit_step(orbit, vec3(p));
     }
-    return fBox(p, vec3(1.0)) / scale;
+    return fBox(p, vec3r(1.0)) / scale;
 }

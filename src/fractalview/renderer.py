@@ -124,27 +124,32 @@ class Renderer:
 
     def probe(self, scene: Scene, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The shader's DE and iteration count at each of N points (N x 3), as float32 and int32 arrays."""
-        points = np.asarray(points, np.float32).reshape(-1, 3)
+        points = np.asarray(points, np.float64).reshape(-1, 3)
         count = len(points)
         width = min(count, 1024)
         height = -(-count // width)
-        texels = np.zeros((height * width, 4), np.float32)
-        texels[:count, :3] = points
-        texture = self.ctx.texture((width, height), 4, texels.tobytes(), dtype="f4")
-        texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
+        high = np.zeros((height * width, 4), np.float32)
+        high[:count, :3] = points
+        low = np.zeros_like(high)  # what float32 loses: the double-precision probe adds it back
+        low[:count, :3] = points - high[:count, :3]
+        textures = [self.ctx.texture((width, height), 4, part.tobytes(), dtype="f4") for part in (high, low)]
         target = self._probe_target(width, height)
         try:
             program, vao = self.program(scene, "core/probe.glsl")
             self.set_uniforms(program, scene, width, height)
-            texture.use(0)
-            program["u_probe_points"].value = 0
+            for unit, (texture, name) in enumerate(zip(textures, ("u_probe_points", "u_probe_points_lo"))):
+                texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
+                texture.use(unit)
+                if name in program:
+                    program[name].value = unit
             target.use()
             self.ctx.viewport = (0, 0, width, height)
             vao.render(moderngl.TRIANGLES, vertices=3)
             raw = np.frombuffer(target.read(viewport=(0, 0, width, height), components=4, dtype="f4"),
                                 np.float32).reshape(-1, 4)[:count]
         finally:
-            texture.release()
+            for texture in textures:
+                texture.release()
         self._last_probe_bound = float(raw[0, 3])
         return raw[:, 0].copy(), raw[:, 1].astype(np.int32)
 

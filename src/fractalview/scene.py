@@ -102,6 +102,11 @@ def scene_from_dict(data: Mapping[str, Any], source: str) -> Scene:
     for section in ("camera",) + SHADER_SECTIONS:
         tables[section] = _table(data, section, section_params(section), source)
     _check_camera(tables["camera"], source)
+    precisions = fractals[name].attrs.get("precision", "float").split(",")
+    if tables["quality"]["precision"] not in precisions:
+        able = [f for f, unit in fractals.items() if "double" in unit.attrs.get("precision", "")]
+        raise SceneError(f"{source}: [quality] precision: {name} has no double-precision DE "
+                         f"(fractals that have one: {', '.join(able) or 'none'})")
     return Scene(fractal=name, effects=_effects(data.get("effects", {}), source), **tables)
 
 

@@ -18,7 +18,7 @@ GLSL_VERSION = "#version 330 core"
 
 # Glue between the fractal's file and the core: the core only knows scene_de/scene_bound.
 _GLUE = """\
-float scene_de(vec3 p, inout Orbit orbit) {{ return {name}_de(p, orbit); }}
+real scene_de(vec3r p, inout Orbit orbit) {{ return {name}_de(p, orbit); }}
 float scene_bound() {{ return {name}_bound(); }}
 const float SCENE_STEP_FACTOR = {name}_step_factor;"""
 
@@ -57,7 +57,10 @@ def structural_defines(scene) -> dict[str, None]:
 def fragment_source(scene, entry: str = "core/main.glsl") -> FragmentSource:
     """The composed fragment shader; `entry` is the file holding main() (core/probe.glsl: the DE probe)."""
     defines = structural_defines(scene)
-    lines = [GLSL_VERSION, '#include "core/prelude.glsl"', f'#include "fractals/{scene.fractal}.glsl"',
+    lines = [GLSL_VERSION]
+    if scene.quality["precision"] == "double":
+        lines.append("#extension GL_ARB_gpu_shader_fp64 : require")
+    lines += ['#include "core/prelude.glsl"', f'#include "fractals/{scene.fractal}.glsl"',
              _GLUE.format(name=scene.fractal), '#include "core/library.glsl"']
     lines += [f'#include "effects/{name}.glsl"' for name in sorted(scene.effects)]
     lines.append(f'#include "{entry}"')
