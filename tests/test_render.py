@@ -112,13 +112,13 @@ def test_compile_error_names_the_file_and_line(renderer, monkeypatch):
         text = original(name)
         if name == "fractals/menger.glsl":
             lines = text.splitlines()
-            index = next(i for i, l in enumerate(lines) if "float scale = 1.0;" in l)
-            lines[index] = "    float scale = undefined_symbol;"
+            index = next(i for i, l in enumerate(lines) if "real scale = 1.0;" in l)
+            lines[index] = "    real scale = undefined_symbol;"
             return "\n".join(lines) + "\n"
         return text
 
     monkeypatch.setattr(catalog, "read_shader", broken)
-    line = next(i for i, l in enumerate(original("fractals/menger.glsl").splitlines(), 1) if "float scale = 1.0;" in l)
+    line = next(i for i, l in enumerate(original("fractals/menger.glsl").splitlines(), 1) if "real scale = 1.0;" in l)
     with pytest.raises(ShaderError, match=rf"shaders/fractals/menger.glsl:{line}: .*undefined_symbol"):
         renderer.program(scene_of("menger"))
 
