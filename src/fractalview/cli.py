@@ -114,9 +114,9 @@ def _print_unit(name: str, help_text: str, params: tuple[Param, ...]) -> None:
 
 def _bench(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(prog="fractalview bench", description="Measure what quality costs.")
-    parser.add_argument("which", choices=["effects", "accuracy"],
+    parser.add_argument("which", choices=["effects", "accuracy", "zoom"],
                         help="effects: each effect alone against the bare scene; accuracy: every quality knob "
-                             "swept against a converged reference")
+                             "swept against a converged reference; zoom: float against double in a deep zoom")
     parser.add_argument("--fractal", action="append", help="only this fractal (repeatable)")
     parser.add_argument("--size", type=_size, default=None, metavar="WxH",
                         help="default 640x360 (effects), 320x180 (accuracy)")
@@ -127,6 +127,10 @@ def _bench(argv: list[str]) -> int:
     unknown = [f for f in args.fractal or [] if f not in catalog.fractals()]
     if unknown:
         raise SceneError(f"--fractal: unknown fractal {unknown[0]!r} (known: {', '.join(catalog.fractals())})")
+    if args.which == "zoom":
+        from .bench import deep_zoom
+
+        return deep_zoom.run(args.out)
     if args.which == "effects":
         from .bench import effects
 
