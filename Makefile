@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: run test system-deps reference-images clean
+.PHONY: run test reference-images bench bench-full gallery clean
 
 $(STAMP): pyproject.toml
 	scripts/install-system-deps.sh test
@@ -22,6 +22,19 @@ test: $(STAMP)
 
 reference-images: $(STAMP)
 	$(BIN)/python tests/reference_images.py
+
+# What accuracy costs: writes docs/effects.md, docs/accuracy.md (+ plots), docs/mesh.md, docs/stability/
+bench: $(STAMP)
+	$(BIN)/fractalview bench effects
+	$(BIN)/fractalview bench accuracy
+	$(BIN)/fractalview bench mesh
+	$(BIN)/fractalview bench zoom
+
+bench-full: $(STAMP)
+	$(BIN)/fractalview bench effects
+	$(BIN)/fractalview bench accuracy --full --size 640x360
+	$(BIN)/fractalview bench mesh --full
+	$(BIN)/fractalview bench zoom
 
 clean:
 	rm -rf $(VENV) build dist .pytest_cache

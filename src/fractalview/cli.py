@@ -114,9 +114,10 @@ def _print_unit(name: str, help_text: str, params: tuple[Param, ...]) -> None:
 
 def _bench(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(prog="fractalview bench", description="Measure what quality costs.")
-    parser.add_argument("which", choices=["effects", "accuracy", "zoom"],
+    parser.add_argument("which", choices=["effects", "accuracy", "zoom", "mesh"],
                         help="effects: each effect alone against the bare scene; accuracy: every quality knob "
-                             "swept against a converged reference; zoom: float against double in a deep zoom")
+                             "swept against a converged reference; zoom: float against double in a deep zoom; "
+                             "mesh: the ray-marched Menger sponge against a triangle mesh of it")
     parser.add_argument("--fractal", action="append", help="only this fractal (repeatable)")
     parser.add_argument("--size", type=_size, default=None, metavar="WxH",
                         help="default 640x360 (effects), 320x180 (accuracy)")
@@ -127,6 +128,11 @@ def _bench(argv: list[str]) -> int:
     unknown = [f for f in args.fractal or [] if f not in catalog.fractals()]
     if unknown:
         raise SceneError(f"--fractal: unknown fractal {unknown[0]!r} (known: {', '.join(catalog.fractals())})")
+    if args.which == "mesh":
+        from .bench import mesh
+
+        levels = [1, 2, 3, 4, 5] if args.full else [1, 2, 3, 4]
+        return mesh.run(args.out, levels, *(args.size or (640, 360)), args.runs or 5)
     if args.which == "zoom":
         from .bench import deep_zoom
 
