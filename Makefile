@@ -30,6 +30,13 @@ bench: $(STAMP)
 	$(BIN)/fractalview bench mesh
 	$(BIN)/fractalview bench zoom
 
+# Every scene in scenes/ rendered into docs/gallery/ (shown in the README)
+gallery: $(STAMP)
+	mkdir -p docs/gallery
+	for scene in scenes/*.toml; do \
+	  $(BIN)/fractalview render $$scene -o docs/gallery/$$(basename $$scene .toml).png --size 640x360 --overwrite || exit 1; \
+	done
+
 bench-full: $(STAMP)
 	$(BIN)/fractalview bench effects
 	$(BIN)/fractalview bench accuracy --full --size 640x360

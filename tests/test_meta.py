@@ -6,12 +6,12 @@ import pytest
 from fractalview import catalog
 from fractalview.paths import scenes_dir, shaders_dir
 from fractalview.reference import reference
-from fractalview.scene import SHADER_SECTIONS
+from fractalview.scene import HYBRID, SHADER_SECTIONS
 from conftest import fractal_names, scene_of
 
 
 def test_engine_sections_are_the_ones_scenes_use():
-    assert set(catalog.sections()) == set(SHADER_SECTIONS)
+    assert set(catalog.sections()) == set(SHADER_SECTIONS) | {HYBRID}
 
 
 @pytest.mark.parametrize("name", fractal_names())

@@ -46,7 +46,10 @@ class Renderer:
         values = _camera_uniforms(scene.camera)
         values["u_resolution"] = (float(width), float(height))
         units = [(catalog.fractals()[scene.fractal], scene.params)]
-        units += [(catalog.sections()[name], getattr(scene, name)) for name in catalog.sections()]
+        units += [(catalog.sections()[name], getattr(scene, name)) for name in catalog.sections()
+                  if getattr(scene, name) is not None]
+        if scene.hybrid:
+            units.append((catalog.fractals()[scene.hybrid["formula"]], scene.hybrid["params"]))
         units += [(catalog.effects()[name], params) for name, params in scene.effects.items()]
         for unit, table in units:
             for param in unit.params:

@@ -15,6 +15,7 @@ from . import catalog
 from .declarations import Param, Unit, ValueProblem
 
 SHADER_SECTIONS = ("lighting", "colouring", "quality")
+HYBRID = "hybrid"  # an optional section: a second formula chained with the first
 
 CAMERA = Unit("section", "camera", "<engine>", "Where the eye is and what it looks at", params=(
     Param("position", "vec3", (0.0, 0.0, 3.0), help="Eye position"),
@@ -42,6 +43,7 @@ class Scene:
     colouring: Mapping[str, Any]
     effects: Mapping[str, Mapping[str, Any]]
     quality: Mapping[str, Any]
+    hybrid: Mapping[str, Any] | None = None  # formula, params (of the second formula), and the section's knobs
 
     def to_dict(self) -> dict[str, Any]:
         """Plain data (lists, not tuples) for TOML; scene_from_dict(to_dict()) == self."""
@@ -55,12 +57,16 @@ class Scene:
             "colouring": plain(self.colouring),
             "effects": {name: plain(values) for name, values in self.effects.items()},
             "quality": plain(self.quality),
+            **({HYBRID: {**plain(self.hybrid), "params": plain(self.hybrid["params"])}} if self.hybrid else {}),
         }
 
     def edited(self, section: str, key: str, value: Any) -> Scene:
         """A copy with one value changed, validated like a file would be."""
         data = self.to_dict()
-        data[section][key] = value
+        if section == "hybrid.params":
+            data[HYBRID]["params"][key] = value
+        else:
+            data[section][key] = value
         return scene_from_dict(data, "<edit>")
 
     def with_effect(self, name: str, on: bool) -> Scene:
@@ -75,6 +81,7 @@ class Scene:
         """Switch fractal, taking the new one's default parameters."""
         data = self.to_dict()
         data["fractal"], data["params"] = name, {}
+        data.pop(HYBRID, None)
         return scene_from_dict(data, "<edit>")
 
     def with_camera(self, **values: Any) -> Scene:
@@ -83,6 +90,7 @@ class Scene:
 
 
 def section_params(name: str) -> tuple[Param, ...]:
+    """The parameters of an always-present section: camera, lighting, colouring, quality."""
     if name == "camera":
         return CAMERA.params
     unit = catalog.sections()[name]
@@ -91,7 +99,7 @@ def section_params(name: str) -> tuple[Param, ...]:
 
 def scene_from_dict(data: Mapping[str, Any], source: str) -> Scene:
     """Validate plain data (as read from TOML) into a Scene; omitted values take their declared defaults."""
-    _no_unknown(data, ("fractal", "params", "camera", "effects") + SHADER_SECTIONS, source, "")
+    _no_unknown(data, ("fractal", "params", "camera", "effects", HYBRID) + SHADER_SECTIONS, source, "")
     name = data.get("fractal")
     fractals = catalog.fractals()
     if not isinstance(name, str):
@@ -107,7 +115,27 @@ def scene_from_dict(data: Mapping[str, Any], source: str) -> Scene:
         able = [f for f, unit in fractals.items() if "double" in unit.attrs.get("precision", "")]
         raise SceneError(f"{source}: [quality] precision: {name} has no double-precision DE "
                          f"(fractals that have one: {', '.join(able) or 'none'})")
-    return Scene(fractal=name, effects=_effects(data.get("effects", {}), source), **tables)
+    hybrid = _hybrid(data[HYBRID], name, tables["quality"], source) if HYBRID in data else None
+    return Scene(fractal=name, effects=_effects(data.get("effects", {}), source), hybrid=hybrid, **tables)
+
+
+def _hybrid(given: Any, first: str, quality: Mapping[str, Any], source: str) -> dict[str, Any]:
+    """[hybrid]: formula = the second fractal, params = its parameters, and the hybrid section's knobs."""
+    if not isinstance(given, Mapping):
+        raise SceneError(f"{source}: [hybrid]: expected a table")
+    fractals = catalog.fractals()
+    capable = [f for f, unit in fractals.items() if unit.attrs.get("hybrid") == "true"]
+    formula = given.get("formula")
+    if formula not in capable:
+        raise SceneError(f"{source}: [hybrid] formula: expected one of {', '.join(capable)}, got {formula!r}")
+    if first not in capable:
+        raise SceneError(f"{source}: [hybrid]: {first} cannot take part in a hybrid (those that can: {', '.join(capable)})")
+    if quality["precision"] != "float":
+        raise SceneError(f"{source}: [quality] precision: hybrids run in float only")
+    rest = {k: v for k, v in given.items() if k not in ("formula", "params")}
+    table = _table({HYBRID: rest}, HYBRID, catalog.sections()[HYBRID].params, source)
+    params = _table({"hybrid.params": given.get("params", {})}, "hybrid.params", fractals[formula].params, source)
+    return {"formula": formula, "params": params, **table}
 
 
 def _table(data: Mapping[str, Any], section: str, params: tuple[Param, ...], source: str) -> dict[str, Any]:

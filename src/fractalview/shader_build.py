@@ -22,6 +22,26 @@ real scene_de(vec3r p, inout Orbit orbit) {{ return {name}_de(p, orbit); }}
 float scene_bound() {{ return {name}_bound(); }}
 const float SCENE_STEP_FACTOR = {name}_step_factor;"""
 
+# A hybrid: one orbit through both formulas' iterate functions, with one running derivative.
+_HYBRID_GLUE = """\
+real scene_de(vec3r point, inout Orbit orbit) {{
+    vec3 c = vec3(point);
+    vec3 z = c;
+    float dr = 1.0;
+    float r = length(z);
+    orbit.degree = 2.0;
+    int count = iteration_limit(hybrid_iterations);
+    for (int i = 0; i < count && r <= hybrid_bailout; i++) {{
+        if (hybrid_second_at(i)) {second}_iterate(z, dr, c); else {first}_iterate(z, dr, c);
+        dr = min(dr, SAFE_HUGE);
+        r = length(z);
+        orbit_step(orbit, z);
+    }}
+    return hybrid_distance(r, dr);
+}}
+float scene_bound() {{ return hybrid_bound; }}
+const float SCENE_STEP_FACTOR = min({first}_step_factor, {second}_step_factor);"""
+
 
 class ShaderError(Exception):
     """A GLSL compile or link failure, with driver messages mapped to shaders/FILE:LINE."""
@@ -48,6 +68,8 @@ def structural_defines(scene) -> dict[str, None]:
         defines[f"FX_{name.upper()}"] = None
     for section_name, unit in catalog.sections().items():
         values = getattr(scene, section_name)
+        if values is None:  # an optional section the scene does not have
+            continue
         for param in unit.params:
             if param.define_prefix:
                 defines[param.define_prefix + str(values[param.key]).upper()] = None
@@ -60,8 +82,14 @@ def fragment_source(scene, entry: str = "core/main.glsl") -> FragmentSource:
     lines = [GLSL_VERSION]
     if scene.quality["precision"] == "double":
         lines.append("#extension GL_ARB_gpu_shader_fp64 : require")
-    lines += ['#include "core/prelude.glsl"', f'#include "fractals/{scene.fractal}.glsl"',
-             _GLUE.format(name=scene.fractal), '#include "core/library.glsl"']
+    lines += ['#include "core/prelude.glsl"', f'#include "fractals/{scene.fractal}.glsl"']
+    if scene.hybrid:
+        second = scene.hybrid["formula"]
+        lines += [f'#include "fractals/{second}.glsl"', '#include "core/hybrid.glsl"',
+                  _HYBRID_GLUE.format(first=scene.fractal, second=second)]
+    else:
+        lines.append(_GLUE.format(name=scene.fractal))
+    lines.append('#include "core/library.glsl"')
     lines += [f'#include "effects/{name}.glsl"' for name in sorted(scene.effects)]
     lines.append(f'#include "{entry}"')
     composed = compose("\n".join(lines) + "\n", "<scene>", _load, defines)

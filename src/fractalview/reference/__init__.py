@@ -16,3 +16,55 @@ def reference(fractal: str) -> ModuleType:
         return importlib.import_module(f"{__name__}.{fractal}")
     except ModuleNotFoundError as exc:
         raise KeyError(f"no reference DE for fractal {fractal!r}") from exc
+
+
+class SceneReference:
+    """The float64 DE of a whole scene: its fractal's reference module, or a hybrid of two modules'
+    iterate(z, dr, c, params) steps chained as shaders/core/hybrid.glsl chains them."""
+
+    def __init__(self, scene):
+        self.scene = scene
+        self.first = reference(scene.fractal)
+        self.second = reference(scene.hybrid["formula"]) if scene.hybrid else None
+
+    def bound(self) -> float:
+        return float(self.scene.hybrid["bound"]) if self.second else self.first.bound(dict(self.scene.params))
+
+    def _orbit(self, points):
+        import numpy as np
+
+        h = self.scene.hybrid
+        c = np.asarray(points, np.float64).reshape(-1, 3)
+        z, dr = c.copy(), np.ones(len(c))
+        r = np.linalg.norm(z, axis=1)
+        for i in range(int(min(h["iterations"], self.scene.quality["iterations"]))):
+            live = r <= h["bailout"]
+            if not live.any():
+                break
+            second = (i % 2 == 1) if h["mode"] == "alternate" else (i >= h["first_iterations"])
+            module, params = (self.second, h["params"]) if second else (self.first, self.scene.params)
+            z[live], dr[live] = module.iterate(z[live], dr[live], c[live], dict(params))
+            dr = np.minimum(dr, 1e30)
+            r[live] = np.linalg.norm(z[live], axis=1)
+        return r, dr
+
+    def de(self, points):
+        import numpy as np
+
+        if not self.second:
+            return self.first.de(points, dict(self.scene.params))
+        r, dr = self._orbit(points)
+        if self.scene.hybrid["de"] == "linear":
+            return r / dr
+        with np.errstate(divide="ignore"):
+            return 0.5 * np.log(np.maximum(r, 1e-300)) * r / dr
+
+    def inside(self, points):
+        if not self.second:
+            return self.first.inside(points, dict(self.scene.params))
+        r, _ = self._orbit(points)
+        return r <= self.scene.hybrid["bailout"]
+
+
+def scene_reference(scene) -> SceneReference:
+    return SceneReference(scene)
