@@ -1,0 +1,33 @@
+"""The interactive explorer: `fractalview [SCENE]` opens a window with the fractal and a panel over it.
+
+    app.py                the window and the main loop
+    input.py              keys and mouse from GLFW, shared with imgui
+    camera_controller.py  fly and orbit maths (no GL)
+    surface.py            distance to the surface from the float64 reference DE
+    progressive.py        what to draw each frame within the budget (no GL)
+    gl_view.py            preview, accumulation and the picture on the screen
+    programs.py           programs per scene structure, the last good one kept on a compile error
+    panel.py, widgets.py  the imgui panel, generated from the shader declarations
+    edits.py, undo.py     editing the Scene, and undo / redo over Scenes
+    screenshots.py        PNGs with the scene embedded, rendered over frames
+    effect_costs.py       timing each enabled effect
+    hot_reload.py         watching shaders/ and reloading the catalog
+    bookmarks.py          named views, kept in a file
+    settings.py           the environment variables it reads
+
+docs/explorer.md describes the keys, the panel and the settings.
+"""
+
+from __future__ import annotations
+
+
+def explore(scene_path: str | None) -> int:
+    from ..paths import default_scene
+    from ..scene_io import load_scene
+    from . import settings
+
+    config = settings.from_environment()
+    scene = load_scene(scene_path or default_scene())  # a broken scene ends here: one line, status 2
+    from .app import run
+
+    return run(scene, scene_path, config)

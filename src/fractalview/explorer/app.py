@@ -1,0 +1,473 @@
+"""The window and its main loop: GLFW window, moderngl on its context, the imgui panel over the
+fractal. Each frame: gather input, move the camera, draw the panel (which returns intents), apply them
+to the Scene, draw what the progressive scheduler asks for within the frame budget, present, swap."""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import signal
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import OpenGL
+
+OpenGL.ERROR_CHECKING = False  # imgui's backend calls PyOpenGL a few hundred times a frame
+
+import glfw  # noqa: E402
+import moderngl  # noqa: E402
+from imgui_bundle import imgui  # noqa: E402
+from imgui_bundle.python_backends.glfw_backend import GlfwRenderer  # noqa: E402
+
+from ..context import ContextError  # noqa: E402
+from ..files import OutputError  # noqa: E402
+from ..renderer import Renderer  # noqa: E402
+from ..scene import Scene, SceneError  # noqa: E402
+from ..scene_io import load_scene, save_scene  # noqa: E402
+from ..shader_build import ShaderError  # noqa: E402
+from . import hot_reload, screenshots  # noqa: E402
+from .bookmarks import Bookmarks  # noqa: E402
+from .camera_controller import FLY, ORBIT, CameraController  # noqa: E402
+from .edits import set_value  # noqa: E402
+from .effect_costs import EffectCosts  # noqa: E402
+from .gl_view import GLView  # noqa: E402
+from .input import FrameInput, Input  # noqa: E402
+from .panel import Panel  # noqa: E402
+from .programs import Programs  # noqa: E402
+from .progressive import CONVERGED, Scheduler  # noqa: E402
+from .settings import Settings  # noqa: E402
+from .surface import closest_approach, distance_function  # noqa: E402
+from .undo import UndoStack  # noqa: E402
+
+DIGITS = {getattr(glfw, f"KEY_{n}"): n for n in range(1, 10)}
+SPEED_KEYS = {glfw.KEY_EQUAL: 1, glfw.KEY_KP_ADD: 1, glfw.KEY_MINUS: -1, glfw.KEY_KP_SUBTRACT: -1}
+
+
+@dataclass
+class Stats:
+    frame_ms: float = 0.0  # whole frame: input, panel, fractal, present, swap
+    render_ms: float = 0.0  # the fractal's draws alone
+
+    def update(self, frame_s: float, render_s: float) -> None:
+        w = 0.2 if self.frame_ms else 1.0
+        self.frame_ms += w * (1000.0 * frame_s - self.frame_ms)
+        self.render_ms += w * (1000.0 * render_s - self.render_ms)
+
+
+class App:
+    def __init__(self, scene: Scene, source: str | None, settings: Settings):
+        self.settings = settings
+        self.scene = scene
+        self.home_camera = dict(scene.camera)
+        self.source = source
+        self.message = ""
+        self.load_problem = ""
+        self.reload_problem = ""
+        self.last_screenshot = ""
+        self.screenshot: screenshots.ScreenshotJob | None = None
+        self.still_samples = settings.samples
+        self.quit = False
+        self.undo = UndoStack(scene)
+        self.scheduler = Scheduler(budget_s=settings.budget_s)
+        self.effect_costs = EffectCosts()
+        self.bookmarks = Bookmarks(settings.bookmarks)
+        self.stats = Stats()
+        self.panel = Panel()
+        self.panel.fields.save_path = _save_path(scene, source)
+        self._distance_for = None
+        self._distance_scene = None
+        self.controller = CameraController(self._distance)
+        self.camera_distance = math.nan
+        self._drawn = None
+        self._ui_map_written = None
+        self._open_window()
+        self.watcher = hot_reload.ShaderWatcher()
+
+    # --- setting up and tearing down ------------------------------------------------------------------
+
+    def _open_window(self) -> None:
+        if not glfw.init():
+            raise ContextError("cannot open a window: GLFW could not initialise (is DISPLAY set? "
+                               "`fractalview render` works without a display)")
+        glfw.window_hint(glfw.CONTEXT_VERSION_MAJOR, 3)
+        glfw.window_hint(glfw.CONTEXT_VERSION_MINOR, 3)
+        glfw.window_hint(glfw.OPENGL_PROFILE, glfw.OPENGL_CORE_PROFILE)
+        glfw.window_hint(glfw.OPENGL_FORWARD_COMPAT, True)
+        self.window = glfw.create_window(*self.settings.window, self._title(), None, None)
+        if not self.window:
+            glfw.terminate()
+            raise ContextError("cannot open a window with OpenGL 3.3 core (on Debian: scripts/install-system-deps.sh)")
+        glfw.make_context_current(self.window)
+        glfw.swap_interval(1)
+        self.ctx = moderngl.create_context()
+        self.renderer = Renderer(self.ctx)
+        self.programs = Programs(self.renderer)
+        self.view = GLView(self.ctx, self.renderer)
+        imgui.create_context()
+        imgui.get_io().set_ini_filename(None)
+        self.backend = GlfwRenderer(self.window, attach_callbacks=False)
+        self.input = Input(self.backend)
+        self.input.attach(self.window)
+
+    def close(self) -> None:
+        self.ctx.screen.use()
+        self.backend.shutdown()
+        imgui.destroy_context()
+        glfw.destroy_window(self.window)
+        glfw.terminate()
+
+    def _title(self) -> str:
+        return f"fractalview - {self.scene.fractal}" + (f" - {Path(self.source).name}" if self.source else "")
+
+    # --- the loop ---------------------------------------------------------------------------------------
+
+    def run(self) -> int:
+        previous = signal.signal(signal.SIGTERM, self._on_term)
+        log = open(self.settings.frame_log, "a", buffering=1) if self.settings.frame_log else None
+        start = last = time.perf_counter()
+        try:
+            while not glfw.window_should_close(self.window) and not self.quit:
+                if self._idle():
+                    glfw.wait_events_timeout(0.25)
+                else:
+                    glfw.poll_events()
+                t0 = time.perf_counter()
+                dt, last = t0 - last, t0
+                render_s, jobs = self.frame(t0, dt)
+                frame_s = time.perf_counter() - t0
+                self.stats.update(frame_s, render_s)
+                if log:
+                    self._log(log, t0 - start, frame_s, render_s, jobs)
+        finally:
+            if log:
+                log.close()
+            signal.signal(signal.SIGTERM, previous)
+            self.close()
+        return 0
+
+    def _on_term(self, signum, frame) -> None:
+        self.quit = True
+        glfw.post_empty_event()
+
+    def _idle(self) -> bool:
+        return not (self.scheduler.busy or self.screenshot or self.effect_costs.measuring or self.input.held
+                    or self.undo.current != self.scene)
+
+    def frame(self, now: float, dt: float) -> tuple[float, int]:
+        self.backend.process_inputs()
+        gathered = self.input.take()
+        self._handle_input(gathered, dt)
+        imgui.new_frame()
+        intents = self.panel.draw(self)
+        imgui.render()
+        for intent in intents:
+            self._apply(intent)
+        changed_files = self.watcher.changed()
+        if changed_files:
+            self._reload(changed_files)
+        render_s, jobs = 0.0, 0
+        fb = self.framebuffer_size
+        if fb[0] > 0 and fb[1] > 0:  # a minimised window has no framebuffer
+            self.view.resize(fb)
+            render_s, jobs = self._draw_fractal(now, fb)
+            self.view.present(fb)
+        _ = self.ctx.error  # clear anything moderngl left, before PyOpenGL runs
+        self.backend.render(imgui.get_draw_data())
+        glfw.swap_buffers(self.window)
+        busy = gathered.holding or imgui.is_any_item_active()
+        self.undo.settle(self.scene, now, busy)
+        self._write_ui_map()
+        return render_s, jobs
+
+    # --- drawing the fractal ------------------------------------------------------------------------------
+
+    @property
+    def samples(self) -> int:
+        return max(int(self.scene.quality["aa"]), self.still_samples)
+
+    shot_samples = samples
+
+    def _draw_fractal(self, now: float, size: tuple[int, int]) -> tuple[float, int]:
+        scene = self.scene
+        pair = self.programs.get(scene)
+        if pair is None:  # nothing has ever compiled: nothing to draw
+            return 0.0, 0
+        if self.programs.fresh(scene):
+            self.scheduler.cost.skip_next()
+        drawn = (scene, id(pair[0]), self.programs.generation)
+        self.scheduler.begin_frame(now, size, drawn != self._drawn, self.samples)
+        self._drawn = drawn
+        spent, jobs = 0.0, 0
+        try:
+            if self.screenshot is not None:  # asked for: it goes first, the view refines with what is left
+                spent += self._screenshot_steps(spent)
+            while (job := self.scheduler.next_job(spent)) is not None:
+                t = time.perf_counter()
+                self.view.run(job, pair, scene)
+                self.ctx.finish()
+                took = time.perf_counter() - t
+                self.scheduler.finished(job, took)
+                spent += took
+                jobs += 1
+            if self.screenshot is None and not self.scheduler.busy:
+                spent += self._measure_effects(size)
+        except (KeyError, moderngl.Error) as exc:  # declarations and scene out of step after a reload
+            self.reload_problem = f"cannot draw: {exc}"
+        return spent, jobs
+
+    def _screenshot_steps(self, spent: float) -> float:
+        job, used = self.screenshot, 0.0
+        pair = self.programs.get(job.scene)
+        while not job.done and (used == 0.0 or spent + used + self.scheduler.cost.high * job.pixels_next()
+                                < self.scheduler.budget_s):
+            t = time.perf_counter()
+            job.step(lambda scene, image, region, jitter: self.view.draw_offscreen(pair, scene, image, region, jitter))
+            used += time.perf_counter() - t
+        if job.done:
+            self.screenshot = None
+            self._write_screenshot(job.colour(), job.scene)
+        return used
+
+    def _measure_effects(self, size: tuple[int, int]) -> float:
+        pixels = int(0.5 * self.scheduler.budget_s / max(self.scheduler.cost.per_pixel, 1e-12))
+        measurement = self.effect_costs.next(self.scene, size, pixels)
+        if measurement is None:
+            return 0.0
+        try:
+            pair = self.renderer.program(measurement.scene)
+        except ShaderError:  # (cannot happen for a scene that compiled, less one effect)
+            self.effect_costs.record(measurement, math.nan)
+            return 0.0
+        w, h = self.effect_costs.measure_size
+        t = time.perf_counter()
+        self.view.draw_scratch(pair, measurement.scene, (w, h), (0, 0, w, h))
+        self.ctx.finish()
+        took = time.perf_counter() - t
+        self.effect_costs.record(measurement, took)
+        return took
+
+    # --- input ----------------------------------------------------------------------------------------
+
+    def _handle_input(self, gathered: FrameInput, dt: float) -> None:
+        for press in gathered.presses:
+            self._shortcut(press)
+        for path in gathered.drops[:1]:
+            self._open(path)
+        camera = self.scene.camera
+        controller = self.controller
+        if gathered.movement:
+            camera = controller.move(camera, gathered.movement, dt, gathered.fast)
+        dx, dy = gathered.look
+        if dx or dy:
+            height = self.window_size[1]
+            camera = controller.look(camera, dx, dy, height) if controller.mode == FLY else \
+                controller.orbit(camera, dx, dy, height)
+        if gathered.scroll:
+            if controller.mode == FLY:
+                controller.change_speed(gathered.scroll)
+            else:
+                camera = controller.zoom(camera, gathered.scroll)
+        if camera is not self.scene.camera and camera != dict(self.scene.camera):
+            self._set_camera(camera)
+        self._update_distance()
+
+    def _shortcut(self, press) -> None:
+        key, ctrl = press.key, press.ctrl
+        if ctrl:
+            action = {glfw.KEY_Z: ("redo",) if press.shift else ("undo",), glfw.KEY_Y: ("redo",),
+                      glfw.KEY_S: ("save", self.panel.fields.save_path, self.panel.fields.overwrite),
+                      glfw.KEY_Q: ("quit",)}.get(key)
+        else:
+            action = {glfw.KEY_P: ("screenshot", 1), glfw.KEY_F12: ("screenshot", 1), glfw.KEY_B: ("bookmark", ""),
+                      glfw.KEY_R: ("reset_view",), glfw.KEY_F1: ("toggle_panel",),
+                      glfw.KEY_O: ("mode", ORBIT if self.controller.mode == FLY else FLY)}.get(key)
+            if key in DIGITS:
+                marks = self.bookmarks.for_fractal(self.scene.fractal)
+                if DIGITS[key] <= len(marks):
+                    action = ("goto", marks[DIGITS[key] - 1])
+            if key in SPEED_KEYS:
+                action = ("speed_step", SPEED_KEYS[key])
+        if action:
+            self._apply(action)
+
+    # --- intents --------------------------------------------------------------------------------------
+
+    def _apply(self, intent: tuple) -> None:
+        kind, *args = intent
+        try:
+            if kind == "set":
+                self.scene = set_value(self.scene, *args)
+            elif kind == "fractal":
+                self.scene = self.scene.with_fractal(args[0])
+                glfw.set_window_title(self.window, self._title())
+            elif kind == "effect":
+                self.scene = self.scene.with_effect(*args)
+            elif kind == "mode":
+                self.controller.mode = args[0]
+                if args[0] == ORBIT:
+                    self._set_camera(self.controller.pick_target(self.scene.camera))
+            elif kind == "speed":
+                self.controller.speed = args[0]
+            elif kind == "speed_step":
+                if self.controller.mode == FLY:
+                    self.controller.change_speed(args[0])
+                else:
+                    self._set_camera(self.controller.zoom(self.scene.camera, args[0]))
+            elif kind == "stop_at_surface":
+                self.controller.stop_at_surface = args[0]
+            elif kind == "budget_ms":
+                self.scheduler.budget_s = args[0] / 1000.0
+            elif kind == "still_samples":
+                self.still_samples = args[0]
+            elif kind == "undo":
+                scene = self.undo.undo(live=self.scene)
+                self.scene = scene or self.scene
+                self.message = "undone" if scene else "nothing to undo"
+            elif kind == "redo":
+                self.undo.push(self.scene)
+                scene = self.undo.redo()
+                self.scene = scene or self.scene
+                self.message = "redone" if scene else "nothing to redo"
+            elif kind == "reset_view":
+                self._set_camera(self.home_camera)
+            elif kind == "bookmark":
+                mark = self.bookmarks.add(args[0], self.scene.fractal, self.scene.camera)
+                self.message = f"saved view {mark.name!r}"
+            elif kind == "goto":
+                self._set_camera(args[0].camera)
+                self.message = f"view {args[0].name!r}"
+            elif kind == "forget":
+                self.bookmarks.remove(args[0])
+            elif kind == "open":
+                self._open(args[0])
+            elif kind == "save":
+                self._save(*args)
+            elif kind == "screenshot":
+                self._screenshot(args[0])
+            elif kind == "toggle_panel":
+                self.panel.visible = not self.panel.visible
+            elif kind == "quit":
+                self.quit = True
+        except (SceneError, OutputError) as exc:
+            self.message = ""
+            self.load_problem = str(exc)
+        else:
+            if kind not in ("open", "save", "screenshot"):
+                self.load_problem = ""
+
+    def _set_camera(self, camera) -> None:
+        self.scene = self.scene.with_camera(**{k: camera[k] for k in ("position", "target", "up", "fov")})
+
+    def _open(self, path: str) -> None:
+        path = path.strip()
+        if not path:
+            raise SceneError("open: type the path of a .toml scene or a fractalview PNG first")
+        scene = load_scene(Path(path).expanduser())  # a SceneError leaves the current scene in place
+        self.scene, self.source = scene, path
+        self.home_camera = dict(scene.camera)
+        self.undo.push(scene)
+        self.panel.fields.save_path = _save_path(scene, path)
+        glfw.set_window_title(self.window, self._title())
+        self.load_problem, self.message = "", f"opened {path}"
+
+    def _save(self, path: str, overwrite: bool) -> None:
+        if not path.strip():
+            raise OutputError("save: type a file name for the scene first")
+        written = save_scene(self.scene, Path(path.strip()).expanduser(), overwrite=overwrite)
+        self.load_problem, self.message = "", f"saved the scene to {written}"
+
+    def _screenshot(self, scale: int) -> None:
+        if self.screenshot is not None:
+            self.message = "a screenshot is already being rendered"
+            return
+        w, h = self.framebuffer_size
+        size, samples = (w * scale, h * scale), self.shot_samples
+        converged = (self.scheduler.phase == CONVERGED and self.scheduler.accumulated == samples
+                     and self._drawn is not None and self._drawn[0] == self.scene and size == self.view.size)
+        if converged and not self.programs.error:
+            self._write_screenshot(self.view.read_accumulation(), screenshots.shot_scene(self.scene, samples))
+        else:
+            self.screenshot = screenshots.ScreenshotJob(self.scene, size, samples, self.scheduler.tile_side())
+            self.message = f"rendering a {size[0]}x{size[1]} screenshot..."
+
+    def _write_screenshot(self, colour, scene: Scene) -> None:
+        try:
+            path = screenshots.write(self.settings.screenshots, colour, scene)
+        except OutputError as exc:
+            self.load_problem = str(exc)
+            return
+        self.last_screenshot = str(path)
+        self.message = f"screenshot: {path}"
+        print(f"fractalview: wrote screenshot {path}", flush=True)
+
+    def _reload(self, paths) -> None:
+        scene, problem = hot_reload.reload(paths, self.scene)
+        self.reload_problem = problem
+        if not problem:
+            self.scene = scene
+            self.programs.invalidate()
+            self.message = f"reloaded {', '.join(p.name for p in paths)}"
+
+    # --- what the panel reads --------------------------------------------------------------------------
+
+    def problems(self) -> list[str]:
+        return [p for p in (self.programs.error, self.reload_problem, self.load_problem) if p]
+
+    @property
+    def window_size(self) -> tuple[int, int]:
+        return glfw.get_window_size(self.window)
+
+    @property
+    def framebuffer_size(self) -> tuple[int, int]:
+        return glfw.get_framebuffer_size(self.window)
+
+    def _distance(self, point) -> float:
+        key = (self.scene.fractal, repr(self.scene.params), repr(self.scene.hybrid), self.scene.quality["iterations"])
+        if self._distance_for is None or self._distance_for[0] != key:
+            self._distance_for = (key, distance_function(self.scene))
+        return self._distance_for[1](point)
+
+    def _update_distance(self) -> None:
+        if self._distance_scene is not self.scene:
+            self._distance_scene = self.scene
+            self.controller.min_distance = closest_approach(self.scene)
+            self.camera_distance = self._distance(self.scene.camera["position"])
+
+    # --- for automation: the frame log and the widget map -------------------------------------------------
+
+    def _log(self, log, t: float, frame_s: float, render_s: float, jobs: int) -> None:
+        status = self.scheduler.status
+        log.write(json.dumps({
+            "t": round(t, 4), "frame_ms": round(frame_s * 1000, 2), "render_ms": round(render_s * 1000, 2),
+            "jobs": jobs, "phase": status.phase, "progress": round(status.progress, 3),
+            "resolution": list(status.resolution), "samples": status.samples,
+            "screenshot": self.screenshot is not None, "measuring": self.effect_costs.measuring,
+            "costs_ms": {k: round(v, 2) for k, v in self.effect_costs.costs_ms.items()},
+            "problems": self.problems()}) + "\n")
+
+    def _write_ui_map(self) -> None:
+        path = self.settings.ui_map
+        if path is None:
+            return
+        data = {"window": list(self.window_size), "widgets": self.panel.rects,
+                "scene": self.scene.to_dict(), "phase": self.scheduler.phase, "problems": self.problems()}
+        if data == self._ui_map_written:
+            return
+        tmp = path.with_name(path.name + ".tmp")
+        tmp.write_text(json.dumps(data))
+        os.replace(tmp, path)
+        self._ui_map_written = data
+
+
+def _save_path(scene: Scene, source: str | None) -> str:
+    if source and source.endswith(".toml"):
+        return source
+    return f"{scene.fractal}-view.toml"
+
+
+def run(scene: Scene, source: str | None, settings: Settings) -> int:
+    app = App(scene, source, settings)
+    return app.run()

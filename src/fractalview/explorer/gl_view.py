@@ -1,0 +1,167 @@
+"""The GL side of the window: the buffers the progressive scheduler's jobs draw into, and the picture
+put on the screen under the panel.
+
+    preview   a window-sized texture; a preview job draws a reduced image into its lower-left corner
+    accum     a window-sized float texture; tile jobs add their colour in place (alpha counts samples)
+    screen    accum / alpha where a pixel has samples, else the preview scaled up
+
+Jobs draw with an explicit program (Programs keeps the last good one when a shader breaks), using the
+renderer's own uniforms, so the window shows exactly what `fractalview render` would.
+"""
+
+from __future__ import annotations
+
+import moderngl
+import numpy as np
+
+from ..renderer import Renderer
+from ..scene import Scene
+from .progressive import Job
+
+_VERTEX = """#version 330 core
+void main() {
+    vec2 corner = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+    gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
+}
+"""
+
+_PRESENT = """#version 330 core
+uniform sampler2D u_accum;
+uniform sampler2D u_preview;
+uniform vec2 u_size;          // the window's framebuffer, in pixels
+uniform vec2 u_preview_size;  // the part of the preview texture that holds the latest preview
+out vec4 colour;
+void main() {
+    vec4 a = texelFetch(u_accum, ivec2(gl_FragCoord.xy), 0);
+    if (a.a > 0.0) {
+        colour = vec4(a.rgb / a.a, 1.0);
+    } else {
+        vec2 p = clamp(gl_FragCoord.xy / u_size * u_preview_size, vec2(0.5), u_preview_size - 0.5);
+        colour = vec4(texture(u_preview, p / u_size).rgb, 1.0);
+    }
+}
+"""
+
+
+class GLView:
+    def __init__(self, ctx: moderngl.Context, renderer: Renderer):
+        self.ctx, self.renderer = ctx, renderer
+        self._present = ctx.program(vertex_shader=_VERTEX, fragment_shader=_PRESENT)
+        self._present_vao = ctx.vertex_array(self._present, [])
+        self.size = (0, 0)
+        self.preview_size = (1, 1)
+        self._buffers: list = []
+        self._tile_fbo = None
+        self._tile_size = (0, 0)
+        self._accum_empty = True
+
+    # --- buffers ------------------------------------------------------------------------------------
+
+    def resize(self, size: tuple[int, int]) -> None:
+        if size == self.size:
+            return
+        self._unbind()
+        for thing in self._buffers:
+            thing.release()
+        w, h = size
+        self.preview = self.ctx.texture((w, h), 4, dtype="f4")
+        self.preview.filter = (moderngl.LINEAR, moderngl.LINEAR)
+        self.preview_fbo = self.ctx.framebuffer(color_attachments=[self.preview])
+        self.accum = self.ctx.texture((w, h), 4, dtype="f4")
+        self.accum.filter = (moderngl.NEAREST, moderngl.NEAREST)
+        self.accum_fbo = self.ctx.framebuffer(color_attachments=[self.accum])
+        self._buffers = [self.preview_fbo, self.preview, self.accum_fbo, self.accum]
+        self.size, self.preview_size = size, (1, 1)
+        self.preview_fbo.clear(0.0, 0.0, 0.0, 0.0)
+        self.discard_accumulation()
+
+    def _unbind(self) -> None:
+        """Bind the window's framebuffer: never release a bound one (Mesa leaves an error behind)."""
+        if self.ctx.screen is not None:
+            self.ctx.screen.use()
+
+    # --- drawing ------------------------------------------------------------------------------------
+
+    def draw(self, pair, scene: Scene, image: tuple[int, int], region: tuple[int, int, int, int],
+             fbo: moderngl.Framebuffer, at: tuple[int, int], jitter=(0.0, 0.0)) -> None:
+        """Draw `region` (y from the top) of an image of size `image`, its lower-left corner landing
+        at pixel `at` of `fbo`."""
+        program, vao = pair
+        width, height = image
+        x, y, w, h = region
+        self.renderer.set_uniforms(program, scene, width, height)
+        fbo.use()
+        self.ctx.viewport = (at[0], at[1], w, h)
+        program["u_tile_origin"].value = (float(x - at[0]), float(height - y - h - at[1]))
+        uniform = program.get("u_jitter", None)
+        if uniform is not None:
+            uniform.value = tuple(jitter)
+        vao.render(moderngl.TRIANGLES, vertices=3)
+
+    def run(self, job: Job, pair, scene: Scene) -> None:
+        """Carry out one scheduler job."""
+        self.ctx.disable(moderngl.BLEND)
+        if job.kind == "preview":
+            self.draw(pair, scene, job.image, job.region, self.preview_fbo, (0, 0))
+            self.preview_size = job.image
+            if not self._accum_empty:  # what was accumulated belongs to another view
+                self.discard_accumulation()
+            return
+        if job.restart:
+            self.discard_accumulation()
+        self._accum_empty = False
+        x, y, w, h = job.region
+        self.ctx.enable(moderngl.BLEND)
+        self.ctx.blend_func = moderngl.ONE, moderngl.ONE
+        self.ctx.blend_equation = moderngl.FUNC_ADD
+        try:
+            self.draw(pair, scene, job.image, job.region, self.accum_fbo, (x, self.size[1] - y - h), job.jitter)
+        finally:
+            self.ctx.disable(moderngl.BLEND)
+
+    def discard_accumulation(self) -> None:
+        self.accum_fbo.clear(0.0, 0.0, 0.0, 0.0)
+        self._accum_empty = True
+
+    def present(self, framebuffer_size: tuple[int, int]) -> None:
+        """Put the picture on the window's framebuffer (the panel is drawn over it afterwards)."""
+        self.ctx.disable(moderngl.BLEND)
+        self.ctx.screen.use()
+        self.ctx.viewport = (0, 0, *framebuffer_size)
+        self.accum.use(0)
+        self.preview.use(1)
+        self._present["u_accum"].value = 0
+        self._present["u_preview"].value = 1
+        self._present["u_size"].value = tuple(float(v) for v in self.size)
+        self._present["u_preview_size"].value = tuple(float(v) for v in self.preview_size)
+        self._present_vao.render(moderngl.TRIANGLES, vertices=3)
+
+    # --- reading back -------------------------------------------------------------------------------
+
+    def read_accumulation(self) -> np.ndarray:
+        """The converged picture, H x W x 3 sRGB, row 0 at the top."""
+        w, h = self.size
+        raw = np.frombuffer(self.accum_fbo.read(viewport=(0, 0, w, h), components=4, dtype="f4"), np.float32)
+        rgba = raw.reshape(h, w, 4)[::-1]
+        return rgba[..., :3] / np.maximum(rgba[..., 3:4], 1e-12)
+
+    def draw_offscreen(self, pair, scene: Scene, image: tuple[int, int], region, jitter=(0.0, 0.0)) -> np.ndarray:
+        """Draw a region into a scratch framebuffer and read its colour back (screenshot tiles)."""
+        _, _, w, h = region
+        self.draw_scratch(pair, scene, image, region, jitter)
+        raw = np.frombuffer(self._tile_fbo.read(viewport=(0, 0, w, h), components=4, dtype="f4"), np.float32)
+        return raw.reshape(h, w, 4)[::-1, :, :3]
+
+    def draw_scratch(self, pair, scene: Scene, image: tuple[int, int], region, jitter=(0.0, 0.0)) -> None:
+        """Draw a region into a scratch framebuffer (timing effects, or before reading it back)."""
+        _, _, w, h = region
+        if self._tile_size[0] < w or self._tile_size[1] < h:
+            self._unbind()
+            if self._tile_fbo is not None:
+                self._tile_fbo.color_attachments[0].release()
+                self._tile_fbo.release()
+            size = (max(w, self._tile_size[0]), max(h, self._tile_size[1]))
+            self._tile_fbo = self.ctx.framebuffer(color_attachments=[self.ctx.texture(size, 4, dtype="f4")])
+            self._tile_size = size
+        self.ctx.disable(moderngl.BLEND)
+        self.draw(pair, scene, image, region, self._tile_fbo, (0, 0), jitter)

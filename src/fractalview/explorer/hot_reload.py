@@ -1,0 +1,103 @@
+"""Watching shaders/ while the explorer runs: an edited file is picked up at once.
+
+The watcher polls modification times (cheap: a few dozen files, twice a second). When something
+changed, the changed files' declarations are parsed first: if one is malformed, the catalog is left as
+it was (so the panel and the last good program keep working) and the problem, shaders/FILE:LINE, is
+reported. Otherwise catalog.reload() forgets what was parsed and the caller re-validates the scene and
+recompiles; a compile error then comes back from Programs with its file and line.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import Any
+
+from .. import catalog
+from ..declarations import DeclarationError, parse_unit
+from ..paths import shaders_dir
+from ..scene import SHADER_SECTIONS, Scene, SceneError, scene_from_dict, section_params
+
+KINDS = {"fractals": "fractal", "effects": "effect"}
+
+
+class ShaderWatcher:
+    def __init__(self, folder: Path | None = None, interval_s: float = 0.5):
+        self.folder = Path(folder or shaders_dir())
+        self.interval_s = interval_s
+        self._seen = self._snapshot()
+        self._next_poll = 0.0
+
+    def _snapshot(self) -> dict[Path, tuple[float, int]]:
+        found = {}
+        for path in self.folder.rglob("*.glsl"):
+            try:
+                st = path.stat()
+            except OSError:
+                continue
+            found[path] = (st.st_mtime, st.st_size)
+        return found
+
+    def changed(self, now: float | None = None) -> list[Path]:
+        """Files added, edited or removed since the last call (polled at most every interval_s)."""
+        now = time.monotonic() if now is None else now
+        if now < self._next_poll:
+            return []
+        self._next_poll = now + self.interval_s
+        current = self._snapshot()
+        paths = sorted(p for p in set(current) | set(self._seen) if current.get(p) != self._seen.get(p))
+        self._seen = current
+        return paths
+
+
+def check_declarations(paths: list[Path], folder: Path | None = None) -> str:
+    """Parse the declarations of changed files as the catalog would; the first problem, or ''."""
+    folder = Path(folder or shaders_dir())
+    for path in paths:
+        if not path.exists():
+            continue
+        relative = path.relative_to(folder)
+        try:
+            text = path.read_text()
+            kind = KINDS.get(relative.parts[0])
+            if kind:
+                parse_unit(text, kind, path.stem, relative.as_posix())
+            else:
+                for line in text.splitlines():
+                    if line.lstrip().startswith("// @section"):
+                        parse_unit(text, "section", line.split()[2], relative.as_posix())
+                        break
+        except (DeclarationError, IndexError, UnicodeDecodeError, OSError) as exc:
+            return str(exc) or f"shaders/{relative}: cannot read its declarations"
+    return ""
+
+
+def reload(paths: list[Path], scene: Scene) -> tuple[Scene, str]:
+    """Re-read the catalog after `paths` changed and fit the scene to the new declarations: values of
+    parameters that vanished are dropped, new ones take their defaults. Returns (scene, problem)."""
+    problem = check_declarations(paths)
+    if problem:
+        return scene, problem
+    catalog.reload()
+    try:
+        return scene_from_dict(_fit(scene.to_dict()), "<reloaded shaders>"), ""
+    except (SceneError, DeclarationError, KeyError) as exc:
+        return scene, str(exc)
+
+
+def _fit(data: dict[str, Any]) -> dict[str, Any]:
+    fractal = catalog.fractals().get(data["fractal"])
+    if fractal is not None:
+        data["params"] = _known(data["params"], fractal.params)
+    for name in SHADER_SECTIONS:
+        if name in catalog.sections():
+            data[name] = _known(data[name], section_params(name))
+    effects = catalog.effects()
+    data["effects"] = {name: _known(values, effects[name].params)
+                       for name, values in data["effects"].items() if name in effects}
+    return data
+
+
+def _known(values: dict[str, Any], params) -> dict[str, Any]:
+    keys = {p.key for p in params}
+    return {k: v for k, v in values.items() if k in keys}

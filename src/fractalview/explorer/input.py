@@ -1,0 +1,126 @@
+"""Keyboard and mouse from GLFW: forwarded to imgui first, then gathered for the camera unless the
+panel wants them (a text field has the keyboard, the pointer is over the panel).
+
+Held keys are tracked from key events, not polled, and a key pressed and released within one slow frame
+still counts as held for that frame, so quick taps are never lost.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import glfw
+from imgui_bundle import imgui
+
+from .camera_controller import Movement
+
+FORWARD = {glfw.KEY_W: 1, glfw.KEY_S: -1}
+RIGHT = {glfw.KEY_D: 1, glfw.KEY_A: -1}
+UP = {glfw.KEY_E: 1, glfw.KEY_SPACE: 1, glfw.KEY_Q: -1, glfw.KEY_C: -1}
+SHIFT = (glfw.KEY_LEFT_SHIFT, glfw.KEY_RIGHT_SHIFT)
+
+
+@dataclass
+class Press:
+    key: int
+    ctrl: bool
+    shift: bool
+
+
+@dataclass
+class FrameInput:
+    """What the user did since the last frame, for the camera and the shortcuts."""
+
+    movement: Movement
+    fast: bool
+    look: tuple[float, float]  # pointer motion while looking (fly) or orbiting, in pixels
+    scroll: float
+    presses: list[Press]
+    drops: list[str]
+    holding: bool  # a movement key or a mouse button is down: a gesture is going on
+
+
+@dataclass
+class Input:
+    backend: object  # imgui_bundle's GlfwRenderer: it turns events into imgui's
+    held: set[int] = field(default_factory=set)
+    _tapped: set[int] = field(default_factory=set)
+    _presses: list[Press] = field(default_factory=list)
+    _drops: list[str] = field(default_factory=list)
+    _scroll: float = 0.0
+    _look: list[float] = field(default_factory=lambda: [0.0, 0.0])
+    _dragging: int | None = None  # the mouse button that started a drag on the fractal
+    _cursor: tuple[float, float] | None = None
+
+    def attach(self, window) -> None:
+        glfw.set_key_callback(window, self._key)
+        glfw.set_char_callback(window, self._char)
+        glfw.set_cursor_pos_callback(window, self._cursor_pos)
+        glfw.set_mouse_button_callback(window, self._button)
+        glfw.set_scroll_callback(window, self._scroll_event)
+        glfw.set_drop_callback(window, self._drop)
+        glfw.set_window_focus_callback(window, self._focus)
+
+    # --- callbacks --------------------------------------------------------------------------------
+
+    def _key(self, window, key, scancode, action, mods) -> None:
+        self.backend.keyboard_callback(window, key, scancode, action, mods)
+        if action == glfw.PRESS:
+            self.held.add(key)
+            self._tapped.add(key)
+            if not imgui.get_io().want_text_input:
+                self._presses.append(Press(key, bool(mods & glfw.MOD_CONTROL), bool(mods & glfw.MOD_SHIFT)))
+        elif action == glfw.RELEASE:
+            self.held.discard(key)
+
+    def _char(self, window, char) -> None:
+        self.backend.char_callback(window, char)
+
+    def _cursor_pos(self, window, x, y) -> None:
+        imgui.get_io().add_mouse_pos_event(x, y)  # not the backend's: it drops motion when unfocused
+        if self._dragging is not None and self._cursor is not None:
+            self._look[0] += x - self._cursor[0]
+            self._look[1] += y - self._cursor[1]
+        self._cursor = (x, y)
+
+    def _button(self, window, button, action, mods) -> None:
+        self.backend.mouse_button_callback(window, button, action, mods)
+        if action == glfw.PRESS and self._dragging is None and not imgui.get_io().want_capture_mouse:
+            if button in (glfw.MOUSE_BUTTON_LEFT, glfw.MOUSE_BUTTON_RIGHT):
+                self._dragging = button
+                self._cursor = glfw.get_cursor_pos(window)
+        elif action == glfw.RELEASE and button == self._dragging:
+            self._dragging = None
+
+    def _scroll_event(self, window, dx, dy) -> None:
+        self.backend.scroll_callback(window, dx, dy)
+        if not imgui.get_io().want_capture_mouse:
+            self._scroll += dy
+
+    def _drop(self, window, paths) -> None:
+        self._drops.extend(paths)
+
+    def _focus(self, window, focused) -> None:
+        imgui.get_io().add_focus_event(bool(focused))
+        if not focused:  # keys released while we were not looking would stay held for ever
+            self.held.clear()
+            self._dragging = None
+
+    # --- once per frame -----------------------------------------------------------------------------
+
+    def take(self) -> FrameInput:
+        keys = self.held | self._tapped
+        if imgui.get_io().want_text_input or any(k in keys for k in (glfw.KEY_LEFT_CONTROL, glfw.KEY_RIGHT_CONTROL)):
+            movement = Movement()
+        else:
+            movement = Movement(_axis(keys, FORWARD), _axis(keys, RIGHT), _axis(keys, UP))
+        frame = FrameInput(movement, any(k in keys for k in SHIFT), tuple(self._look), self._scroll,
+                           self._presses, self._drops, bool(movement) or self._dragging is not None)
+        self._tapped, self._presses, self._drops = set(), [], []
+        self._scroll, self._look = 0.0, [0.0, 0.0]
+        return frame
+
+
+def _axis(keys: set[int], table: dict[int, int]) -> float:
+    value = sum(v for k, v in table.items() if k in keys)
+    return float(max(-1, min(1, value)))

@@ -1,0 +1,299 @@
+"""The imgui panel, generated from the catalog's declarations: nothing here names a fractal or an
+effect. It reads the explorer's state and returns what the user asked for as intents, which the app
+applies: ("set", where, key, value) with where ("params",), ("camera",), (SECTION,) or
+("effects", NAME), ("fractal", name), ("effect", name, on), or a command such as
+("open", path), ("save", path, overwrite), ("screenshot", scale), ("bookmark", name), ("goto", mark),
+("forget", mark), ("reset_view",), ("undo",), ("redo",), ("mode", mode), ("speed", value),
+("stop_at_surface", on), ("budget_ms", value), ("still_samples", n), ("quit",).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from imgui_bundle import imgui
+
+from .. import catalog
+from ..declarations import Param
+from ..scene import CAMERA, HYBRID, SHADER_SECTIONS, section_params
+from .camera_controller import FLY, ORBIT
+from .widgets import Widgets
+
+RED = imgui.ImVec4(1.0, 0.45, 0.4, 1.0)
+GREEN = imgui.ImVec4(0.55, 0.9, 0.55, 1.0)
+DIM = imgui.ImVec4(0.7, 0.7, 0.7, 1.0)
+SCALES = (1, 2, 3, 4)
+OPEN = int(imgui.TreeNodeFlags_.default_open)
+
+KEYS = """\
+W/S  forward, back      A/D  strafe
+E, Space / Q, C   up / down (world up)
+drag or right button: look (fly), orbit (orbit)
+scroll, +/-: speed (fly) / zoom (orbit)
+Shift: 4x faster      O: fly / orbit
+B: bookmark view      1-9: go to bookmark
+R: reset to the scene's view
+Ctrl+Z / Ctrl+Y (Ctrl+Shift+Z): undo / redo
+P or F12: screenshot  Ctrl+S: save scene
+F1: hide / show panel   Ctrl+Q: quit"""
+
+
+@dataclass
+class PanelFields:
+    """What the panel itself remembers between frames (text being typed, choices not yet applied)."""
+
+    open_path: str = ""
+    save_path: str = ""
+    overwrite: bool = False
+    bookmark_name: str = ""
+    scale: int = 1
+
+
+class Panel:
+    def __init__(self):
+        self.widgets = Widgets()
+        self.fields = PanelFields()
+        self.visible = True
+
+    @property
+    def rects(self) -> dict[str, list[float]]:
+        return self.widgets.rects
+
+    def draw(self, app) -> list[tuple]:
+        intents: list[tuple] = []
+        self.widgets.rects = {}
+        if not self.visible:
+            return intents
+        _, height = app.window_size
+        imgui.set_next_window_pos(imgui.ImVec2(8, 8), imgui.Cond_.first_use_ever)
+        width = min(360, max(240, int(0.42 * app.window_size[0])))
+        imgui.set_next_window_size(imgui.ImVec2(width, height - 16), imgui.Cond_.first_use_ever)
+        imgui.set_next_window_bg_alpha(0.88)
+        expanded, _ = imgui.begin("fractalview")
+        self.widgets.record_window("panel")
+        if expanded:
+            imgui.push_item_width(-imgui.get_window_width() * 0.38)
+            self._status(app, intents)
+            self._fractal(app, intents)
+            self._hybrid(app, intents)
+            self._effects(app, intents)
+            self._camera(app, intents)
+            for name in SHADER_SECTIONS:
+                if name != "quality":
+                    self._section(app, name, intents)
+            self._quality(app, intents)
+            self._files(app, intents)
+            if imgui.collapsing_header("Keys and mouse"):
+                imgui.text_unformatted(KEYS)
+            imgui.pop_item_width()
+        imgui.end()
+        return intents
+
+    # --- sections --------------------------------------------------------------------------------------
+
+    def _status(self, app, intents) -> None:
+        status = app.scheduler.status
+        colour = GREEN if status.phase == "converged" else DIM
+        imgui.text_colored(colour, status.describe())
+        self.widgets.record("status")
+        w, h = status.resolution
+        imgui.same_line()
+        imgui.text(f"  {app.stats.frame_ms:.0f} ms/frame   {w}x{h}")
+        # one line, always there, so that the widgets below do not move when a message comes or goes
+        imgui.text_colored(DIM, app.message or " ")
+        if app.message and imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
+            imgui.set_tooltip(app.message)
+        self.widgets.record("message")
+        if self.widgets.button("Undo", "button.undo", "Ctrl+Z"):
+            intents.append(("undo",))
+        imgui.same_line()
+        if self.widgets.button("Redo", "button.redo", "Ctrl+Y or Ctrl+Shift+Z"):
+            intents.append(("redo",))
+        imgui.same_line()
+        if self.widgets.button("Screenshot", "button.screenshot", "P or F12: the fractal, without the panel"):
+            intents.append(("screenshot", self.fields.scale))
+        for problem in app.problems():
+            imgui.push_text_wrap_pos(0.0)
+            imgui.text_colored(RED, problem)
+            imgui.pop_text_wrap_pos()
+
+    def _fractal(self, app, intents) -> None:
+        if not imgui.collapsing_header("Fractal", OPEN):
+            return
+        fractals = catalog.fractals()
+        names = list(fractals)
+        scene = app.scene
+        changed, index = imgui.combo("fractal", names.index(scene.fractal), names)
+        self.widgets.record("fractal")
+        if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
+            imgui.set_tooltip(fractals[scene.fractal].help)
+        if changed and names[index] != scene.fractal:
+            intents.append(("fractal", names[index]))
+        self._params(fractals[scene.fractal].params, scene.params, ("params",), intents)
+
+    def _hybrid(self, app, intents) -> None:
+        """A scene with a [hybrid] table: the section's knobs and the second formula's parameters."""
+        hybrid = app.scene.hybrid
+        if not hybrid or HYBRID not in catalog.sections():
+            return
+        unit = catalog.sections()[HYBRID]
+        if not imgui.collapsing_header(f"Hybrid with {hybrid['formula']}", OPEN):
+            return
+        if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
+            imgui.set_tooltip(unit.help)
+        self._params(unit.params, hybrid, (HYBRID,), intents)
+        formula = catalog.fractals().get(hybrid["formula"])
+        if formula is not None:
+            imgui.separator_text(hybrid["formula"])
+            self._params(formula.params, hybrid["params"], (f"{HYBRID}.params",), intents)
+
+    def _effects(self, app, intents) -> None:
+        if not imgui.collapsing_header("Effects", OPEN):
+            return
+        scene, effects = app.scene, catalog.effects()
+        for name, unit in effects.items():
+            on = name in scene.effects
+            blockers = [other for other in unit.attrs.get("excludes", "").split(",") if other in scene.effects]
+            imgui.begin_disabled(bool(blockers) and not on)
+            tip = unit.help + (f"\n(not with {', '.join(blockers)})" if blockers else "")
+            changed, value = self.widgets.checkbox(f"{name}##effect.{name}", on, f"effect.{name}", tip)
+            imgui.end_disabled()
+            if changed:
+                intents.append(("effect", name, value))
+            if on:
+                imgui.same_line()
+                imgui.text_colored(DIM, _cost(app, name))
+                imgui.indent()
+                self._params(unit.params, scene.effects[name], ("effects", name), intents)
+                imgui.unindent()
+        if app.effect_costs.measuring:
+            imgui.text_colored(DIM, "measuring effect costs...")
+        elif app.effect_costs.costs_ms:
+            w, h = app.effect_costs.measure_size
+            fw, fh = app.effect_costs.full_size
+            imgui.text_colored(DIM, f"costs: ms per {fw}x{fh} frame, timed at {w}x{h}")
+
+    def _camera(self, app, intents) -> None:
+        if not imgui.collapsing_header("Camera and views"):
+            return
+        controller = app.controller
+        if imgui.radio_button("fly", controller.mode == FLY):
+            intents.append(("mode", FLY))
+        imgui.same_line()
+        if imgui.radio_button("orbit (O)", controller.mode == ORBIT):
+            intents.append(("mode", ORBIT))
+        changed, speed = imgui.slider_float("speed", controller.speed, 0.001, 1000.0, "%.3g",
+                                            int(imgui.SliderFlags_.logarithmic))
+        self.widgets.record("camera.speed")
+        if changed:
+            intents.append(("speed", speed))
+        changed, stop = self.widgets.checkbox("stop at the surface", controller.stop_at_surface,
+                                              "camera.stop_at_surface",
+                                              "Never pass through the surface (moves are limited by the DE)")
+        if changed:
+            intents.append(("stop_at_surface", stop))
+        distance = app.camera_distance
+        imgui.text_colored(DIM, f"distance to surface {distance:.4g}" if distance == distance else
+                           "distance to surface: no reference DE")
+        self._params(CAMERA.params, app.scene.camera, ("camera",), intents)
+        imgui.separator_text("Views")
+        if self.widgets.button("Reset view (R)", "button.reset_view", "Back to the view the scene opened with"):
+            intents.append(("reset_view",))
+        _, self.fields.bookmark_name = imgui.input_text("name##bookmark", self.fields.bookmark_name)
+        imgui.same_line()
+        if self.widgets.button("Save view (B)", "button.bookmark"):
+            intents.append(("bookmark", self.fields.bookmark_name))
+            self.fields.bookmark_name = ""
+        for i, mark in enumerate(app.bookmarks.for_fractal(app.scene.fractal)):
+            if imgui.button(f"{i + 1}##go{i}"):
+                intents.append(("goto", mark))
+            imgui.same_line()
+            imgui.text(mark.name)
+            imgui.same_line()
+            if imgui.small_button(f"forget##forget{i}"):
+                intents.append(("forget", mark))
+        if app.bookmarks.problem:
+            imgui.text_colored(RED, app.bookmarks.problem)
+
+    def _section(self, app, name: str, intents) -> None:
+        unit = catalog.sections()[name]
+        if imgui.collapsing_header(name.capitalize()):
+            if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
+                imgui.set_tooltip(unit.help)
+            self._params(section_params(name), getattr(app.scene, name), (name,), intents)
+
+    def _quality(self, app, intents) -> None:
+        if not imgui.collapsing_header("Quality"):
+            return
+        stats, status = app.stats, app.scheduler.status
+        imgui.text(f"frame {stats.frame_ms:.1f} ms (fractal {stats.render_ms:.1f} ms)")
+        imgui.text(f"drawing {status.resolution[0]}x{status.resolution[1]} of {app.framebuffer_size[0]}x"
+                   f"{app.framebuffer_size[1]}, {status.describe()}")
+        imgui.text_colored(DIM, f"programs compiled: {app.renderer.compilations}")
+        changed, budget = imgui.slider_float("frame budget ms", app.scheduler.budget_s * 1000.0, 5.0, 500.0,
+                                             "%.0f", int(imgui.SliderFlags_.logarithmic))
+        self.widgets.record("explorer.budget")
+        if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
+            imgui.set_tooltip("Time for the fractal per frame while moving: sets the preview resolution")
+        if changed:
+            intents.append(("budget_ms", budget))
+        changed, samples = imgui.slider_int("samples when still", app.still_samples, 1, 64)
+        self.widgets.record("explorer.still_samples")
+        if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
+            imgui.set_tooltip("Jittered passes accumulated once the view is still (at least the scene's aa)")
+        if changed:
+            intents.append(("still_samples", samples))
+        self._params(section_params("quality"), app.scene.quality, ("quality",), intents)
+
+    def _files(self, app, intents) -> None:
+        if not imgui.collapsing_header("Files and screenshots"):
+            return
+        fields = self.fields
+        _, fields.open_path = imgui.input_text("##open", fields.open_path)
+        self.widgets.record("field.open")
+        imgui.same_line()
+        if self.widgets.button("Open", "button.open", "A .toml scene or a fractalview PNG (or drop one on the window)"):
+            intents.append(("open", fields.open_path))
+        _, fields.save_path = imgui.input_text("##save", fields.save_path)
+        self.widgets.record("field.save")
+        imgui.same_line()
+        if self.widgets.button("Save scene", "button.save", "Ctrl+S"):
+            intents.append(("save", fields.save_path, fields.overwrite))
+        _, fields.overwrite = imgui.checkbox("replace an existing file", fields.overwrite)
+        imgui.separator_text("Screenshot")
+        labels = [f"{s}x window" if s > 1 else "window size" for s in SCALES]
+        changed, index = imgui.combo("size", SCALES.index(fields.scale), labels)
+        if changed:
+            fields.scale = SCALES[index]
+        w, h = app.framebuffer_size
+        imgui.text_colored(DIM, f"{w * fields.scale}x{h * fields.scale}, {app.shot_samples} samples, "
+                                f"into {app.settings.screenshots}/")
+        if self.widgets.button("Save screenshot (P)", "button.screenshot2"):
+            intents.append(("screenshot", fields.scale))
+        if app.screenshot is not None:
+            imgui.progress_bar(app.screenshot.progress)
+        if app.last_screenshot:
+            imgui.push_text_wrap_pos(0.0)
+            imgui.text_colored(GREEN, f"wrote {app.last_screenshot}")
+            imgui.pop_text_wrap_pos()
+
+    # --- parameters ------------------------------------------------------------------------------------
+
+    def _params(self, params: tuple[Param, ...], values, where: tuple[str, ...], intents) -> None:
+        """Widgets for a unit's parameters, grouped by their declared group; `where` is the table they
+        edit: ("params",), ("camera",), a section (("lighting",)) or an effect (("effects", name))."""
+        groups: dict[str, list[Param]] = {}
+        for param in params:
+            groups.setdefault(param.group, []).append(param)
+        for group, members in groups.items():
+            if group:
+                imgui.separator_text(group)
+            for param in members:
+                changed, value = self.widgets.param(param, values[param.key], ".".join(where + (param.key,)))
+                if changed:
+                    intents.append(("set", where, param.key, value))
+
+
+def _cost(app, name: str) -> str:
+    cost = app.effect_costs.costs_ms.get(name)
+    return "" if cost is None else f"{cost:.1f} ms"

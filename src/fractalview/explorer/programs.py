@@ -1,0 +1,53 @@
+"""Programs for the explorer: the renderer's, looked up once per scene structure, with the last good
+one kept drawing when a new one fails to compile (e.g. a shader file saved with a typo).
+
+The renderer composes the source from the files on disk at every draw; the explorer draws many tiles a
+frame, so it asks once per structure (fractal, effects, compile-time options) and per generation of the
+shader files (hot reload bumps it). A source that fails is remembered, not retried every frame.
+"""
+
+from __future__ import annotations
+
+from ..preprocessor import PreprocessError
+from ..renderer import Renderer
+from ..scene import Scene
+from ..shader_build import ShaderError, structural_defines
+
+
+class Programs:
+    def __init__(self, renderer: Renderer):
+        self.renderer = renderer
+        self.generation = 0
+        self.error = ""  # the latest compile problem, shaders/FILE:LINE first; empty when all is well
+        self._known: dict[tuple, object] = {}  # key -> (program, vao) or an error string
+        self._last_good = None
+        self._last_key = None
+
+    def invalidate(self) -> None:
+        """Shader files changed: compose and compile again at the next lookup."""
+        self.generation += 1
+        self._known.clear()
+
+    def get(self, scene: Scene):
+        """(program, vao) for the scene, or the last good pair (None before any) if it does not compile."""
+        key = (self.generation, scene.fractal, tuple(sorted(scene.effects)), tuple(structural_defines(scene)))
+        found = self._known.get(key)
+        if found is None:
+            try:
+                found = self.renderer.program(scene)
+            except (ShaderError, PreprocessError, FileNotFoundError) as exc:
+                found = str(exc) or type(exc).__name__
+            self._known[key] = found
+        if isinstance(found, str):
+            self.error = found
+            return self._last_good
+        self.error = ""
+        self._last_good = found
+        return found
+
+    def fresh(self, scene: Scene) -> bool:
+        """True if the scene's program was not used for the previous frame (so its first draw pays
+        the shader JIT and should not be taken as a timing)."""
+        key = (self.generation, scene.fractal, tuple(sorted(scene.effects)), tuple(structural_defines(scene)))
+        fresh, self._last_key = key != self._last_key, key
+        return fresh

@@ -1,0 +1,84 @@
+"""Screenshots: the fractal without the panel, at the window's size or larger, as a PNG with the scene
+embedded (so `fractalview SHOT.png` reopens that view), under a unique timestamped name, never
+overwriting anything.
+
+A screenshot is a job of tiles x samples drawn over several frames, so the panel keeps working while a
+large one renders; when the window already shows the converged view at the size asked for, that picture
+is written at once.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+from ..files import OutputError
+from ..image_io import save_png
+from ..scene import Scene
+from .progressive import jitter, plan_tiles
+
+TILE = 256
+MAX_SIDE = 16384
+
+DrawTile = Callable[[Scene, tuple[int, int], tuple[int, int, int, int], tuple[float, float]], np.ndarray]
+
+
+def shot_scene(scene: Scene, samples: int) -> Scene:
+    """The scene to embed: the view as drawn, with the samples actually taken as its `aa`."""
+    return scene if scene.quality["aa"] == samples else scene.edited("quality", "aa", samples)
+
+
+def write(folder: Path, colour: np.ndarray, scene: Scene, now: float | None = None) -> Path:
+    """Save under folder/FRACTAL-YYYYMMDD-HHMMSS-mmm.png, adding -2, -3... rather than overwrite."""
+    folder = Path(folder)
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise OutputError(f"{folder}: cannot create the screenshots folder: {exc.strerror}") from None
+    now = time.time() if now is None else now
+    stem = f"{scene.fractal}-{time.strftime('%Y%m%d-%H%M%S', time.localtime(now))}-{int(now * 1000) % 1000:03d}"
+    for n in range(1, 1000):
+        path = folder / (stem + (f"-{n}" if n > 1 else "") + ".png")
+        if path.exists():
+            continue
+        try:
+            return save_png(path, colour, scene)
+        except OutputError:
+            if path.exists():  # someone took the name between the check and the write: next one
+                continue
+            raise
+    raise OutputError(f"{folder}: no free screenshot name for {stem}")
+
+
+class ScreenshotJob:
+    """Render `scene` at `size` with `samples` jittered passes, a tile per step."""
+
+    def __init__(self, scene: Scene, size: tuple[int, int], samples: int, tile: int = TILE):
+        w, h = size
+        if not (1 <= w <= MAX_SIDE and 1 <= h <= MAX_SIDE):
+            raise OutputError(f"screenshot size {w}x{h}: must be between 1x1 and {MAX_SIDE}x{MAX_SIDE}")
+        self.scene, self.size, self.samples = shot_scene(scene, samples), (w, h), samples
+        self._colour = np.zeros((h, w, 3), np.float32)
+        self._steps = [(s, region) for s in range(samples) for region in plan_tiles(size, tile)]
+        self._total = len(self._steps)
+
+    @property
+    def done(self) -> bool:
+        return not self._steps
+
+    @property
+    def progress(self) -> float:
+        return 1.0 - len(self._steps) / max(1, self._total)
+
+    def step(self, draw_tile: DrawTile) -> None:
+        sample, (x, y, w, h) = self._steps.pop(0)
+        self._colour[y:y + h, x:x + w] += draw_tile(self.scene, self.size, (x, y, w, h), jitter(sample))
+
+    def pixels_next(self) -> int:
+        return self._steps[0][1][2] * self._steps[0][1][3] if self._steps else 0
+
+    def colour(self) -> np.ndarray:
+        return self._colour / self.samples

@@ -1,0 +1,67 @@
+"""The explorer's settings from the environment (the command line is `fractalview [SCENE]`).
+
+    FRACTALVIEW_SCREENSHOTS   folder for screenshots (default ./screenshots)
+    FRACTALVIEW_WINDOW        initial window size, WIDTHxHEIGHT (default 1280x720)
+    FRACTALVIEW_BUDGET_MS     frame-time budget for drawing the fractal, ms (default 50)
+    FRACTALVIEW_SAMPLES       jittered samples accumulated when the view is still (default 4)
+    FRACTALVIEW_BOOKMARKS     bookmarks file (default $XDG_DATA_HOME/fractalview/bookmarks.toml)
+    FRACTALVIEW_FRAME_LOG     if set, a file that gets one JSON line per frame (timings, state)
+    FRACTALVIEW_UI_MAP        if set, a JSON file with the screen rectangle of each panel widget
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+from ..scene import SceneError
+
+
+@dataclass(frozen=True)
+class Settings:
+    screenshots: Path
+    window: tuple[int, int]
+    budget_s: float
+    samples: int
+    bookmarks: Path | None
+    frame_log: Path | None
+    ui_map: Path | None
+
+
+def from_environment(env: dict[str, str] | None = None) -> Settings:
+    env = os.environ if env is None else env
+    data_home = Path(env.get("XDG_DATA_HOME") or Path.home() / ".local" / "share")
+    return Settings(
+        screenshots=Path(env.get("FRACTALVIEW_SCREENSHOTS") or "screenshots"),
+        window=_size(env.get("FRACTALVIEW_WINDOW", "1280x720")),
+        budget_s=_number(env, "FRACTALVIEW_BUDGET_MS", 50.0, 1.0, 1000.0) / 1000.0,
+        samples=int(_number(env, "FRACTALVIEW_SAMPLES", 4, 1, 256)),
+        bookmarks=Path(env["FRACTALVIEW_BOOKMARKS"]) if env.get("FRACTALVIEW_BOOKMARKS")
+        else data_home / "fractalview" / "bookmarks.toml",
+        frame_log=Path(env["FRACTALVIEW_FRAME_LOG"]) if env.get("FRACTALVIEW_FRAME_LOG") else None,
+        ui_map=Path(env["FRACTALVIEW_UI_MAP"]) if env.get("FRACTALVIEW_UI_MAP") else None,
+    )
+
+
+def _size(text: str) -> tuple[int, int]:
+    try:
+        w, h = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise SceneError(f"FRACTALVIEW_WINDOW: expected WIDTHxHEIGHT like 1280x720, got {text!r}") from None
+    if not (64 <= w <= 16384 and 64 <= h <= 16384):
+        raise SceneError(f"FRACTALVIEW_WINDOW: size must be between 64x64 and 16384x16384, got {text!r}")
+    return w, h
+
+
+def _number(env, name: str, default: float, lo: float, hi: float) -> float:
+    text = env.get(name)
+    if not text:
+        return default
+    try:
+        value = float(text)
+    except ValueError:
+        raise SceneError(f"{name}: expected a number, got {text!r}") from None
+    if not lo <= value <= hi:
+        raise SceneError(f"{name}: expected {lo:g}..{hi:g}, got {text!r}")
+    return value

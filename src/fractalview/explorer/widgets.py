@@ -1,0 +1,119 @@
+"""One imgui widget per declared parameter, chosen from its declaration alone (type, range, choices):
+
+    float, int   slider over [min, max] (logarithmic when the range spans three decades), a drag
+                 field when unbounded; Ctrl+click types a value
+    bool         checkbox
+    choice       combo of the declared choices
+    vec3         colour editor when the range is exactly [0, 1], else three sliders (or drag fields)
+
+The declaration's help, range and default are the tooltip; right-click resets to the default. Each
+widget's screen rectangle is recorded under its id (for FRACTALVIEW_UI_MAP, which the tests read).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from imgui_bundle import imgui
+
+from ..declarations import Param
+
+FORMAT = "%.4g"
+
+
+class Widgets:
+    def __init__(self):
+        self.rects: dict[str, list[float]] = {}
+
+    def record(self, widget_id: str, width: float | None = None) -> None:
+        """Remember the last item's rectangle; `width` narrows it to the widget's frame (an item's
+        rectangle also holds its label, to the right)."""
+        lo, size = imgui.get_item_rect_min(), imgui.get_item_rect_size()
+        w = size.x if width is None else min(size.x, width)
+        self.rects[widget_id] = [round(lo.x, 1), round(lo.y, 1), round(w, 1), round(size.y, 1)]
+
+    def record_window(self, widget_id: str) -> None:
+        pos, size = imgui.get_window_pos(), imgui.get_window_size()
+        self.rects[widget_id] = [round(pos.x, 1), round(pos.y, 1), round(size.x, 1), round(size.y, 1)]
+
+    def param(self, param: Param, value: Any, widget_id: str) -> tuple[bool, Any]:
+        """Draw the widget; (changed, new value). The value is returned in the Param's canonical form."""
+        label = f"{param.key}##{widget_id}"
+        frame = imgui.calc_item_width()
+        changed, new = _widget(param, value, label)
+        self.record(widget_id, None if param.type == "bool" else frame)
+        if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
+            imgui.set_tooltip(tooltip(param))
+        if imgui.is_item_clicked(imgui.MouseButton_.right) and value != param.default:
+            return True, param.default
+        if changed:
+            return True, _canonical(param, new)
+        return False, value
+
+    def button(self, label: str, widget_id: str, tip: str = "") -> bool:
+        pressed = imgui.button(label)
+        self.record(widget_id)
+        if tip and imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
+            imgui.set_tooltip(tip)
+        return pressed
+
+    def checkbox(self, label: str, value: bool, widget_id: str, tip: str = "") -> tuple[bool, bool]:
+        changed, value = imgui.checkbox(label, value)
+        self.record(widget_id)
+        if tip and imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
+            imgui.set_tooltip(tip)
+        return changed, value
+
+
+def tooltip(param: Param) -> str:
+    default = ", ".join(f"{v:g}" for v in param.default) if param.type == "vec3" else param.default
+    lines = [param.help or param.key, f"range {param.describe_range()}, default {default}"]
+    if param.type in ("float", "int", "vec3"):
+        lines.append("Ctrl+click to type a value; right-click to reset")
+    else:
+        lines.append("right-click to reset")
+    return "\n".join(lines)
+
+
+def _flags(param: Param) -> int:
+    flags = imgui.SliderFlags_.always_clamp
+    if param.min is not None and param.max is not None and param.min > 0 and param.max / param.min >= 1000:
+        flags |= imgui.SliderFlags_.logarithmic
+    return int(flags)
+
+
+def _bounded(param: Param) -> bool:
+    return param.min is not None and param.max is not None
+
+
+def _widget(param: Param, value: Any, label: str) -> tuple[bool, Any]:
+    if param.type == "bool":
+        return imgui.checkbox(label, bool(value))
+    if param.choices:
+        changed, index = imgui.combo(label, param.choices.index(value), list(param.choices))
+        return changed, param.choices[index]
+    if param.type == "vec3":
+        if param.min == 0.0 and param.max == 1.0:
+            return imgui.color_edit3(label, list(value), int(imgui.ColorEditFlags_.float))
+        if _bounded(param):
+            return imgui.slider_float3(label, list(value), param.min, param.max, FORMAT, _flags(param))
+        return imgui.drag_float3(label, list(value), 0.01, 0.0, 0.0, FORMAT)
+    if param.type == "int":
+        if _bounded(param):
+            return imgui.slider_int(label, int(value), int(param.min), int(param.max), "%d", _flags(param))
+        return imgui.drag_int(label, int(value))
+    if _bounded(param):
+        return imgui.slider_float(label, float(value), param.min, param.max, FORMAT, _flags(param))
+    return imgui.drag_float(label, float(value), 0.01, 0.0, 0.0, FORMAT)
+
+
+def _canonical(param: Param, value: Any) -> Any:
+    if param.type == "vec3":
+        lo = param.min if param.min is not None else -float("inf")
+        hi = param.max if param.max is not None else float("inf")
+        return tuple(min(hi, max(lo, float(v))) for v in value)
+    if param.type == "int":
+        return int(value)
+    if param.type == "float":
+        return float(value)
+    return value

@@ -1,0 +1,257 @@
+"""Driving the real explorer under Xvfb, as a user would: real X key presses and mouse drags (xdotool),
+the window's own pixels (an X screen grab), and the files it writes. Every wait is for an observable
+condition with a timeout, never a bare sleep.
+
+The explorer is told (environment variables, docs/explorer.md) where to put screenshots, and to keep a
+small JSON map of its panel widgets' rectangles (FRACTALVIEW_UI_MAP), so that a test can put the
+pointer on the power slider without guessing coordinates.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image, ImageGrab
+
+TOOLS = ("Xvfb", "xdotool")
+
+
+def require_tools() -> None:
+    missing = [tool for tool in TOOLS if shutil.which(tool) is None]
+    if missing:
+        pytest.fail(f"the explorer's end-to-end tests need {' and '.join(missing)} (Debian: apt-get install "
+                    f"xvfb xauth xdotool, or scripts/install-system-deps.sh as root)", pytrace=False)
+
+
+def wait_for(condition, timeout: float, what: str, interval: float = 0.05):
+    """Poll `condition` until it returns something truthy; fail naming `what` after `timeout` seconds."""
+    deadline = time.monotonic() + timeout
+    while True:
+        value = condition()
+        if value:
+            return value
+        if time.monotonic() > deadline:
+            raise AssertionError(f"timed out after {timeout:.0f} s waiting for {what}")
+        time.sleep(interval)
+
+
+class XServer:
+    def __init__(self, width: int = 1024, height: int = 768):
+        require_tools()
+        read, write = os.pipe()
+        self.process = subprocess.Popen(
+            ["Xvfb", "-displayfd", str(write), "-screen", "0", f"{width}x{height}x24", "-nolisten", "tcp"],
+            pass_fds=(write,), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        os.close(write)
+        number = b""
+        deadline = time.monotonic() + 20
+        while not number.endswith(b"\n"):
+            if time.monotonic() > deadline or self.process.poll() is not None:
+                raise AssertionError(f"Xvfb did not start: {self.process.stderr.read1().decode(errors='replace')}")
+            chunk = os.read(read, 16)
+            if not chunk:
+                break
+            number += chunk
+        os.close(read)
+        self.display = f":{number.decode().strip()}"
+
+    def xdotool(self, *args: str, timeout: float = 20) -> str:
+        result = subprocess.run(["xdotool", *map(str, args)], capture_output=True, text=True, timeout=timeout,
+                                env={**os.environ, "DISPLAY": self.display})
+        if result.returncode != 0 and args[0] != "search":
+            raise AssertionError(f"xdotool {' '.join(map(str, args))}: {result.stderr.strip()}")
+        return result.stdout
+
+    def grab(self) -> np.ndarray:
+        return np.asarray(ImageGrab.grab(xdisplay=self.display).convert("RGB"))
+
+    def close_window(self, window: int) -> None:
+        """Ask the window to close as a window manager's close button does: WM_DELETE_WINDOW."""
+        x11 = ctypes.cdll.LoadLibrary("libX11.so.6")
+        x11.XOpenDisplay.restype = ctypes.c_void_p
+        x11.XOpenDisplay.argtypes = [ctypes.c_char_p]
+        x11.XInternAtom.restype = ctypes.c_ulong
+        x11.XInternAtom.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int]
+        x11.XSendEvent.argtypes = [ctypes.c_void_p, ctypes.c_ulong, ctypes.c_int, ctypes.c_long, ctypes.c_void_p]
+        x11.XFlush.argtypes = x11.XCloseDisplay.argtypes = [ctypes.c_void_p]
+
+        class ClientMessage(ctypes.Structure):
+            _fields_ = [("type", ctypes.c_int), ("serial", ctypes.c_ulong), ("send_event", ctypes.c_int),
+                        ("display", ctypes.c_void_p), ("window", ctypes.c_ulong),
+                        ("message_type", ctypes.c_ulong), ("format", ctypes.c_int), ("data", ctypes.c_long * 5)]
+
+        class Event(ctypes.Union):
+            _fields_ = [("xclient", ClientMessage), ("pad", ctypes.c_long * 24)]
+
+        dpy = x11.XOpenDisplay(self.display.encode())
+        assert dpy, f"cannot open X display {self.display}"
+        event = Event()
+        event.xclient.type = 33  # ClientMessage
+        event.xclient.window = window
+        event.xclient.message_type = x11.XInternAtom(dpy, b"WM_PROTOCOLS", 0)
+        event.xclient.format = 32
+        event.xclient.data[0] = x11.XInternAtom(dpy, b"WM_DELETE_WINDOW", 0)
+        x11.XSendEvent(dpy, window, 0, 0, ctypes.byref(event))
+        x11.XFlush(dpy)
+        x11.XCloseDisplay(dpy)
+
+    def stop(self) -> None:
+        if self.process.poll() is None:
+            self.process.terminate()
+            try:
+                self.process.wait(10)
+            except subprocess.TimeoutExpired:
+                self.process.kill()
+
+
+class Explorer:
+    """One `fractalview [SCENE]` process on the X server, with its files in `folder`."""
+
+    def __init__(self, x: XServer, folder: Path, scene: str | os.PathLike | None, size=(640, 400),
+                 samples: int = 1, env: dict[str, str] | None = None, cwd: Path | None = None):
+        self.x, self.folder = x, Path(folder)
+        self.shots = self.folder / "shots"
+        self.ui_path = self.folder / "ui.json"
+        self.log_path = self.folder / "frames.log"
+        self.folder.mkdir(parents=True, exist_ok=True)
+        environment = {**os.environ, "DISPLAY": x.display, "FRACTALVIEW_SCREENSHOTS": str(self.shots),
+                       "FRACTALVIEW_WINDOW": f"{size[0]}x{size[1]}", "FRACTALVIEW_SAMPLES": str(samples),
+                       "FRACTALVIEW_UI_MAP": str(self.ui_path), "FRACTALVIEW_FRAME_LOG": str(self.log_path),
+                       "FRACTALVIEW_BOOKMARKS": str(self.folder / "bookmarks.toml"), **(env or {})}
+        args = [sys.executable, "-m", "fractalview"] + ([str(scene)] if scene is not None else [])
+        self.output = open(self.folder / "explorer.out", "w")
+        self.process = subprocess.Popen(args, env=environment, stdout=self.output, stderr=subprocess.STDOUT,
+                                        cwd=cwd or self.folder)
+        self.window = int(wait_for(self._find_window, 60, "the explorer's window").split()[0])
+        wait_for(lambda: self.ui_path.exists(), 60, "the explorer's first frame")
+        x.xdotool("windowfocus", "--sync", self.window)
+
+    def _find_window(self):
+        if self.process.poll() is not None:
+            raise AssertionError(f"the explorer exited with {self.process.returncode}:\n{self.text_output()}")
+        return self.x.xdotool("search", "--name", "^fractalview").strip()
+
+    def text_output(self) -> str:
+        self.output.flush()
+        return (self.folder / "explorer.out").read_text()
+
+    # --- what it shows ----------------------------------------------------------------------------------
+
+    def ui(self) -> dict:
+        for _ in range(20):
+            try:
+                return json.loads(self.ui_path.read_text())
+            except (json.JSONDecodeError, FileNotFoundError):
+                time.sleep(0.02)
+        raise AssertionError("the UI map stayed unreadable")
+
+    def widget(self, name: str) -> list[float]:
+        """Where a panel widget is, once the panel has held still for a few frames."""
+        def steady():
+            first = self.ui()["widgets"].get(name)
+            time.sleep(0.25)
+            return first if first and first == self.ui()["widgets"].get(name) else None
+        return wait_for(steady, 20, f"panel widget {name} to be shown and stay put")
+
+    def reveal(self, name: str) -> list[float]:
+        """Scroll the panel (mouse wheel over it) until the widget is inside it; its rectangle."""
+        for _ in range(40):
+            rect = self.widget(name)
+            px, py, pw, ph = self.ui()["widgets"]["panel"]
+            if rect[1] >= py + 20 and rect[1] + rect[3] <= py + ph - 4:
+                return rect
+            self.move_pointer(px + pw / 2, py + ph / 2)
+            self.x.xdotool("click", 5 if rect[1] + rect[3] > py + ph - 4 else 4)
+        raise AssertionError(f"could not scroll panel widget {name} into view")
+
+    def frames(self) -> list[dict]:
+        return [json.loads(line) for line in self.log_path.read_text().splitlines() if line.strip()]
+
+    def wait_phase(self, phase: str, timeout: float = 60) -> None:
+        wait_for(lambda: self.ui()["phase"] == phase, timeout, f"the view to be {phase}")
+
+    def window_pixels(self) -> np.ndarray:
+        w, h = self.ui()["window"]
+        return self.x.grab()[:h, :w]
+
+    def shots_taken(self) -> list[Path]:
+        return sorted(self.shots.glob("*.png")) if self.shots.exists() else []
+
+    # --- input ------------------------------------------------------------------------------------------
+
+    def key(self, *keys: str) -> None:
+        self.x.xdotool("key", "--delay", "60", *keys)
+
+    def hold(self, key: str, seconds: float) -> None:
+        self.x.xdotool("keydown", key)
+        try:
+            time.sleep(seconds)  # holding a key for a while is the input itself
+        finally:
+            self.x.xdotool("keyup", key)
+
+    def move_pointer(self, x: float, y: float) -> None:
+        self.x.xdotool("mousemove", int(x), int(y))
+
+    def drag(self, start, end, button: int = 1, steps: int = 8, step_s: float = 0.05) -> None:
+        self.move_pointer(*start)
+        time.sleep(0.15)  # let a frame see the pointer where the press will be
+        self.x.xdotool("mousedown", button)
+        for i in range(1, steps + 1):
+            f = i / steps
+            self.move_pointer(start[0] + (end[0] - start[0]) * f, start[1] + (end[1] - start[1]) * f)
+            time.sleep(step_s)
+        self.x.xdotool("mouseup", button)
+
+    def click(self, x: float, y: float) -> None:
+        self.move_pointer(x, y)
+        time.sleep(0.15)
+        self.x.xdotool("click", 1)
+
+    def screenshot(self, key: str = "p", timeout: float = 60) -> Path:
+        """Press the screenshot key and wait for the new file (written atomically, so complete)."""
+        before = set(self.shots_taken())
+        self.key(key)
+        new = wait_for(lambda: sorted(set(self.shots_taken()) - before), timeout, "a new screenshot file")
+        assert len(new) == 1, f"one key press wrote {len(new)} screenshots"
+        return new[0]
+
+    # --- ending -----------------------------------------------------------------------------------------
+
+    def close(self, timeout: float = 30) -> int:
+        """Close the window like a window manager would; the exit status."""
+        self.x.close_window(self.window)
+        try:
+            return self.process.wait(timeout)
+        finally:
+            self.output.close()
+
+    def kill(self) -> None:
+        if self.process.poll() is None:
+            self.process.send_signal(signal.SIGTERM)
+            try:
+                self.process.wait(10)
+            except subprocess.TimeoutExpired:
+                self.process.kill()
+                self.process.wait()
+        if not self.output.closed:
+            self.output.close()
+
+
+def image(path: Path) -> np.ndarray:
+    return np.asarray(Image.open(path).convert("RGB"))
+
+
+def surface_share(pixels: np.ndarray) -> float:
+    """Share of pixels that are the fractal rather than sky: the sky is bluer than it is red."""
+    pixels = pixels.astype(np.int16)
+    return float(np.mean(pixels[..., 0] > pixels[..., 2]))

@@ -1,0 +1,111 @@
+"""The explorer end to end: a real process in a real X window (Xvfb), driven with real key presses and
+mouse drags, checked from outside through its screenshots (PNG files with the scene embedded), its
+window's pixels, its exit status and its widget map."""
+
+from __future__ import annotations
+
+import shutil
+
+import numpy as np
+import pytest
+
+import fractalview
+from fractalview.reference import reference
+from conftest import ROOT
+from e2e_x11 import Explorer, XServer, image, surface_share, wait_for
+
+MANDELBULB = ROOT / "scenes" / "mandelbulb.toml"
+
+
+@pytest.fixture(scope="module")
+def x():
+    server = XServer()
+    yield server
+    server.stop()
+
+
+@pytest.fixture
+def explorers(x, tmp_path):
+    started = []
+
+    def start(scene=MANDELBULB, name="run", **kw):
+        explorer = Explorer(x, tmp_path / f"{name}{len(started)}", scene, **kw)
+        started.append(explorer)
+        return explorer
+
+    yield start
+    for explorer in started:
+        explorer.kill()
+
+
+def distance(scene) -> float:
+    return float(reference(scene.fractal).de(np.array([scene.camera["position"]]), scene.params)[0])
+
+
+def forward(scene) -> np.ndarray:
+    f = np.subtract(scene.camera["target"], scene.camera["position"])
+    return f / np.linalg.norm(f)
+
+
+def assert_shows_its_scene(png) -> None:
+    """The screenshot is what a headless render of the scene it carries gives: it reopens to that view."""
+    scene = fractalview.load_scene(png)
+    shot = image(png).astype(np.int16)
+    h, w = shot.shape[:2]
+    again = (np.clip(fractalview.render(scene, w, h).color, 0, 1) * 255 + 0.5).astype(np.int16)
+    diff = np.abs(shot - again)
+    assert diff.mean() < 0.5 and np.mean(diff > 8) < 0.002, f"{png.name} differs from its scene's render"
+
+
+def test_fly_in_change_power_toggle_shadows_and_screenshot(explorers):
+    app = explorers()
+    opened = fractalview.load_scene(MANDELBULB)
+
+    first = app.screenshot()
+    start = fractalview.load_scene(first)
+    assert start.camera == opened.camera and start.params == opened.params
+    assert "soft_shadows" in start.effects
+
+    # fly: hold W with the pointer over the fractal
+    w, h = app.ui()["window"]
+    app.move_pointer(w * 0.8, h * 0.5)
+    app.hold("w", 1.2)
+    flown_png = app.screenshot()
+    flown = fractalview.load_scene(flown_png)
+    step = np.subtract(flown.camera["position"], start.camera["position"])
+    assert np.dot(step, forward(start)) > 0.05, "W did not move the camera forward"
+    assert np.linalg.norm(step - np.dot(step, forward(start)) * forward(start)) < 1e-6 * np.linalg.norm(step) + 1e-9
+    assert 0 < distance(flown) < distance(start), "flying forward did not bring the camera closer"
+    assert surface_share(image(flown_png)) > surface_share(image(first)) + 0.05, "the fractal did not grow"
+
+    # drag the power slider from a third of the way to four fifths
+    x0, y0, sw, sh = app.widget("params.power")
+    power = opened.params["power"]
+    app.drag((x0 + sw * 0.35, y0 + sh / 2), (x0 + sw * 0.8, y0 + sh / 2))
+    wait_for(lambda: app.ui()["scene"]["params"]["power"] != power, 10, "the power to change")
+    powered_png = app.screenshot()
+    powered = fractalview.load_scene(powered_png)
+    lo, hi = 2.0, 16.0  # the declared range of power
+    assert powered.params["power"] == pytest.approx(lo + 0.8 * (hi - lo), abs=1.0)
+    assert powered.camera == flown.camera
+    assert np.abs(image(powered_png).astype(int) - image(flown_png)).mean() > 2, "power changed, picture did not"
+
+    # toggle soft shadows off with its checkbox
+    x0, y0, cw, ch = app.reveal("effect.soft_shadows")
+    app.click(x0 + ch / 2, y0 + ch / 2)
+    wait_for(lambda: "soft_shadows" not in app.ui()["scene"]["effects"], 10, "soft shadows to go off")
+    unshadowed_png = app.screenshot("F12")
+    unshadowed = fractalview.load_scene(unshadowed_png)
+    assert "soft_shadows" not in unshadowed.effects and unshadowed.params == powered.params
+    assert image(unshadowed_png).mean() > image(powered_png).mean() + 1, "no shadows should be brighter"
+
+    for png in (first, flown_png, powered_png, unshadowed_png):
+        assert_shows_its_scene(png)
+    assert len({p.name for p in app.shots_taken()}) == 4
+
+    # undo brings the shadows back
+    wait_for(lambda: app.ui()["phase"] == "converged", 60, "the view to converge")
+    app.key("ctrl+z")
+    wait_for(lambda: "soft_shadows" in app.ui()["scene"]["effects"], 10, "undo to restore soft shadows")
+
+    assert app.close() == 0, app.text_output()

@@ -1,0 +1,517 @@
+"""The explorer's logic without a window: camera maths, undo, the progressive scheduler, effect timing,
+screenshots, bookmarks, settings and hot reload; and, on the headless context, the window's drawing
+path (tiles accumulated in place) against Renderer.render."""
+
+from __future__ import annotations
+
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import fractalview
+from fractalview import catalog
+from fractalview.explorer import bookmarks as bookmarks_module
+from fractalview.explorer import hot_reload, screenshots, settings
+from fractalview.explorer.camera_controller import FLY, MIN_DISTANCE, ORBIT, CameraController, Movement, basis
+from fractalview.explorer.effect_costs import WITH, EffectCosts
+from fractalview.explorer.progressive import CONVERGED, MOVING, REFINING, Scheduler, plan_tiles
+from fractalview.explorer.undo import UndoStack
+from fractalview.files import OutputError
+from fractalview.renderer import _jitter
+from fractalview.scene import SceneError
+from conftest import ROOT, scene_of
+
+EXPLORER = ROOT / "src" / "fractalview" / "explorer"
+
+
+# --- camera ---------------------------------------------------------------------------------------------
+
+def sphere(point) -> float:
+    """Distance to the unit sphere: an exact DE to test against."""
+    return float(np.linalg.norm(point)) - 1.0
+
+
+CAMERA = {"position": (0.0, -4.0, 0.0), "target": (0.0, 0.0, 0.0), "up": (0.0, 0.0, 1.0), "fov": 45.0}
+
+
+def test_fly_forward_moves_along_the_view_at_a_speed_set_by_the_distance():
+    controller = CameraController(sphere)
+    far = controller.move(CAMERA, Movement(forward=1), dt=0.1)
+    assert far["position"] == pytest.approx((0.0, -4.0 + 0.1 * 3.0, 0.0))  # speed 1 x distance 3
+    assert np.subtract(far["target"], far["position"]) == pytest.approx((0.0, 4.0, 0.0))  # target travels along
+    near = controller.move({**CAMERA, "position": (0.0, -1.5, 0.0)}, Movement(forward=1), dt=0.1)
+    assert near["position"][1] - -1.5 == pytest.approx(0.05)  # a tenth of the distance 0.5
+    fast = controller.move(CAMERA, Movement(forward=1), dt=0.1, fast=True)
+    assert fast["position"][1] - -4.0 == pytest.approx(4 * 0.3)
+
+
+def test_strafe_and_vertical_follow_the_camera_and_the_world_up():
+    controller = CameraController(sphere)
+    right = controller.move(CAMERA, Movement(right=1), dt=0.1)
+    assert right["position"][0] > 0 and right["position"][1] == pytest.approx(-4.0)
+    up = controller.move(CAMERA, Movement(up=1), dt=0.1)
+    assert up["position"][2] > 0 and up["position"][0] == pytest.approx(0.0)
+    down = controller.move(CAMERA, Movement(up=-1), dt=0.1)
+    assert down["position"][2] < 0
+
+
+def test_flying_into_the_surface_never_passes_through_it():
+    controller = CameraController(sphere, speed=1000.0)
+    camera = CAMERA
+    for _ in range(200):
+        camera = controller.move(camera, Movement(forward=1), dt=0.25, fast=True)
+        assert sphere(np.array(camera["position"])) >= MIN_DISTANCE
+    assert sphere(np.array(camera["position"])) < 1e-3  # and it does get close
+
+
+def test_without_stop_at_surface_the_camera_can_pass_through():
+    controller = CameraController(sphere, speed=20.0, stop_at_surface=False)
+    camera = CAMERA
+    for _ in range(20):
+        camera = controller.move(camera, Movement(forward=1), dt=0.25)
+    assert sphere(np.array(camera["position"])) < 0 or camera["position"][1] > 1.0
+
+
+def test_speed_steps_and_limits():
+    controller = CameraController(sphere)
+    controller.change_speed(2)
+    assert controller.speed == pytest.approx(1.5625)
+    controller.change_speed(-1000)
+    assert controller.speed == pytest.approx(1e-3)
+
+
+def test_look_turns_by_one_pixel_angle_per_pixel_and_stops_short_of_the_zenith():
+    controller = CameraController(sphere)
+    turned = controller.look(CAMERA, dx=100, dy=0, height_px=450)
+    _, forward, _, _ = basis(turned)
+    assert forward[0] > 0  # dragging right looks right
+    assert math.degrees(math.atan2(forward[0], forward[1])) == pytest.approx(10.0)  # 45 deg per 450 px
+    assert turned["position"] == CAMERA["position"]
+    up = controller.look(CAMERA, dx=0, dy=-10_000, height_px=450)
+    _, forward, _, world_up = basis(up)
+    assert 88.9 < math.degrees(math.asin(forward @ world_up)) < 89.01
+
+
+def test_orbit_keeps_the_distance_to_the_target_and_dragging_down_shows_the_top():
+    controller = CameraController(sphere, mode=ORBIT)
+    turned = controller.orbit(CAMERA, dx=50, dy=0, height_px=400)
+    assert np.linalg.norm(turned["position"]) == pytest.approx(4.0)
+    assert turned["target"] == CAMERA["target"]
+    assert turned["position"][0] != pytest.approx(0.0)
+    over = controller.orbit(CAMERA, dx=0, dy=50, height_px=400)
+    assert over["position"][2] > 0 and np.linalg.norm(over["position"]) == pytest.approx(4.0)
+
+
+def test_orbit_close_to_the_surface_moves_less_than_the_distance():
+    controller = CameraController(sphere, mode=ORBIT)
+    close = {**CAMERA, "position": (0.0, -1.01, 0.0), "target": (0.0, 3.0, 0.0)}
+    moved = controller.orbit(close, dx=400, dy=0, height_px=400)
+    step = np.linalg.norm(np.subtract(moved["position"], close["position"]))
+    assert 0 < step <= 0.5 * 0.01 + 1e-9
+
+
+def test_zoom_approaches_the_target_and_stops_at_the_surface():
+    controller = CameraController(sphere, mode=ORBIT)
+    zoomed = controller.zoom(CAMERA, 1)
+    assert zoomed["position"][1] == pytest.approx(-4.0 * 0.85)
+    camera = CAMERA
+    for _ in range(100):
+        camera = controller.zoom(camera, 5)
+    assert MIN_DISTANCE <= sphere(np.array(camera["position"])) < 1e-3
+    out = controller.zoom(CAMERA, -1)
+    assert out["position"][1] < -4.0
+
+
+def test_orbit_keys_swing_and_zoom():
+    controller = CameraController(sphere, mode=ORBIT)
+    right = controller.move(CAMERA, Movement(right=1), dt=0.1)
+    assert right["position"][0] > 0 and np.linalg.norm(right["position"]) == pytest.approx(4.0)
+    closer = controller.move(CAMERA, Movement(forward=1), dt=0.1)
+    assert np.linalg.norm(closer["position"]) < 4.0
+
+
+def test_pick_target_finds_the_surface_in_the_middle_of_the_view():
+    controller = CameraController(sphere)
+    picked = controller.pick_target({**CAMERA, "target": (0.0, 10.0, 0.0)})
+    assert picked["target"] == pytest.approx((0.0, -1.0, 0.0), abs=1e-3)
+    away = {**CAMERA, "target": (0.0, -10.0, 0.0)}
+    assert controller.pick_target(away) == away  # looking away: the target stays
+
+
+def test_no_reference_distance_still_flies():
+    controller = CameraController(lambda p: math.nan)
+    moved = controller.move(CAMERA, Movement(forward=1), dt=0.1)
+    assert moved["position"][1] > -4.0
+
+
+def test_the_reference_distance_of_a_real_scene(renderer):
+    from fractalview.explorer.surface import distance_function
+
+    scene = scene_of("mandelbulb")
+    de = distance_function(scene)
+    assert 0.5 < de(np.array(scene.camera["position"])) < 4.0
+
+
+# --- undo -----------------------------------------------------------------------------------------------
+
+def test_undo_and_redo_walk_the_history():
+    stack = UndoStack("a")
+    assert stack.push("b") and stack.push("c") and not stack.push("c")
+    assert stack.undo() == "b" and stack.undo() == "a" and stack.undo() is None
+    assert stack.redo() == "b"
+    stack.push("d")  # a new edit forgets what redo had
+    assert stack.redo() is None and stack.current == "d" and len(stack) == 3
+
+
+def test_undo_pushes_the_edit_in_progress_first():
+    stack = UndoStack("a")
+    assert stack.undo(live="b") == "a"
+    assert stack.redo() == "b"
+
+
+def test_settle_makes_one_step_of_a_gesture():
+    stack = UndoStack(0)
+    t = 0.0
+    for value in range(1, 20):  # a slider drag: a new value every frame, then held
+        t += 0.05
+        assert not stack.settle(value, t, busy=True)
+    assert not stack.settle(19, t + 1.0, busy=True)  # still held
+    assert stack.settle(19, t + 1.1, busy=False)
+    assert stack.undo() == 0  # the whole drag is one step
+
+
+def test_settle_waits_for_quiet():
+    stack = UndoStack(0)
+    assert not stack.settle(1, 0.0, busy=False)
+    assert not stack.settle(1, 0.1, busy=False)
+    assert stack.settle(1, 0.4, busy=False)
+
+
+def test_history_is_bounded():
+    stack = UndoStack(0, limit=5)
+    for v in range(1, 20):
+        stack.push(v)
+    assert len(stack) == 6
+
+
+# --- progressive drawing --------------------------------------------------------------------------------
+
+def run_frame(scheduler, now, size, changed, samples, seconds_per_pixel, log=None):
+    """One frame with a fake GPU: each job takes pixels x seconds_per_pixel."""
+    scheduler.begin_frame(now, size, changed, samples)
+    spent, jobs = 0.0, []
+    while (job := scheduler.next_job(spent)) is not None:
+        took = job.pixels * seconds_per_pixel
+        scheduler.finished(job, took)
+        spent += took
+        jobs.append(job)
+    if log is not None:
+        log.append((scheduler.status.phase, spent, jobs))
+    return spent, jobs
+
+
+def test_moving_draws_one_preview_a_frame_sized_to_the_budget():
+    scheduler = Scheduler(budget_s=0.05)
+    size, cost = (1280, 720), 0.25 / (1280 * 720)  # a full frame takes 250 ms
+    for frame in range(6):
+        spent, jobs = run_frame(scheduler, frame * 0.05, size, True, 4, cost)
+        assert [j.kind for j in jobs] == ["preview"] and scheduler.status.phase == MOVING
+    w, h = jobs[0].image
+    assert spent <= 0.05 * 1.05 and spent > 0.05 * 0.6  # holds the budget, without wasting it
+    assert w / h == pytest.approx(1280 / 720, rel=0.02)
+
+
+def test_still_view_refines_in_tiles_then_accumulates_to_convergence():
+    scheduler = Scheduler(budget_s=0.05, settle_s=0.1)
+    size, cost = (320, 200), 0.25 / (320 * 200)
+    run_frame(scheduler, 0.0, size, True, 3, cost)
+    coverage = np.zeros((3, 200, 320), int)
+    jitters, restarts, frames, t = set(), 0, [], 0.2
+    while scheduler.status.phase != CONVERGED:
+        spent, jobs = run_frame(scheduler, t, size, False, 3, cost)
+        t += 0.06
+        frames.append(spent)
+        for job in jobs:
+            assert job.kind == "tile"
+            x, y, w, h = job.region
+            coverage[job.sample, y:y + h, x:x + w] += 1
+            jitters.add((job.sample, job.jitter))
+            restarts += job.restart
+        assert len(frames) < 500
+    assert (coverage == 1).all()  # every pixel once per pass
+    assert jitters == {(s, _jitter(s)) for s in range(3)} and restarts == 1
+    assert max(frames) <= 0.05 * 1.3  # tiles fit the budget
+    assert scheduler.accumulated == 3 and not scheduler.busy
+    assert scheduler.status.describe() == "converged (3 samples)"
+
+
+def test_refining_reports_progress_and_a_change_goes_back_to_moving():
+    scheduler = Scheduler(budget_s=0.05, settle_s=0.0)
+    size, cost = (640, 400), 1.0 / (640 * 400)
+    run_frame(scheduler, 0.0, size, True, 2, cost)
+    run_frame(scheduler, 0.1, size, False, 2, cost)
+    status = scheduler.status
+    assert status.phase == REFINING and 0 < status.progress < 1
+    assert status.describe().startswith("refining ") and status.describe().endswith("%")
+    _, jobs = run_frame(scheduler, 0.2, size, True, 2, cost)
+    assert [j.kind for j in jobs] == ["preview"] and scheduler.accumulated == 0
+
+
+def test_a_fast_gpu_converges_at_once():
+    scheduler = Scheduler(budget_s=0.05, settle_s=0.0)
+    size, cost = (1280, 720), 0.002 / (1280 * 720)  # 2 ms a frame
+    for frame in range(3):
+        run_frame(scheduler, frame * 0.01, size, True, 4, cost)
+    _, jobs = run_frame(scheduler, 0.04, size, True, 4, cost)
+    assert jobs[0].image == size  # the preview is full size
+    _, jobs = run_frame(scheduler, 0.05, size, False, 4, cost)
+    assert scheduler.status.phase == CONVERGED
+    assert [j.region for j in jobs] == [(0, 0, 1280, 720)] * 4  # one tile per pass, all in one frame
+
+
+def test_more_samples_continue_from_a_converged_view():
+    scheduler = Scheduler(budget_s=1.0, settle_s=0.0)
+    size, cost = (64, 64), 1e-6
+    run_frame(scheduler, 0.0, size, True, 1, cost)
+    run_frame(scheduler, 0.1, size, False, 1, cost)
+    assert scheduler.status.phase == CONVERGED
+    _, jobs = run_frame(scheduler, 0.2, size, False, 3, cost)
+    assert [j.sample for j in jobs] == [1, 2] and not any(j.restart for j in jobs)
+
+
+def test_a_resize_restarts():
+    scheduler = Scheduler(budget_s=1.0, settle_s=0.0)
+    run_frame(scheduler, 0.0, (64, 64), True, 1, 1e-6)
+    run_frame(scheduler, 0.1, (64, 64), False, 1, 1e-6)
+    _, jobs = run_frame(scheduler, 0.2, (80, 50), False, 1, 1e-6)
+    assert jobs[0].kind == "preview" and jobs[0].image == (80, 50)
+
+
+def test_tiles_cover_the_image_centre_first():
+    tiles = plan_tiles((100, 70), 32)
+    covered = np.zeros((70, 100), int)
+    for x, y, w, h in tiles:
+        covered[y:y + h, x:x + w] += 1
+    assert (covered == 1).all()
+    x, y, w, h = tiles[0]
+    assert x <= 50 <= x + w and y <= 35 <= y + h
+
+
+def test_the_jit_of_a_new_program_is_not_taken_as_its_cost():
+    scheduler = Scheduler(budget_s=0.05)
+    scheduler.cost.record(1000, 0.001)
+    scheduler.cost.skip_next()
+    scheduler.cost.record(1000, 5.0)
+    assert scheduler.cost.per_pixel == pytest.approx(1e-6)
+
+
+# --- effect costs ---------------------------------------------------------------------------------------
+
+def test_effect_costs_time_each_effect_against_the_scene_without_it():
+    scene = scene_of("mandelbulb")
+    assert set(scene.effects) == {"ao", "soft_shadows"}
+    costs = EffectCosts(repeats=3, warmups=1)
+    extra = {"ao": 0.002, "soft_shadows": 0.005}  # what each effect costs at the measuring size
+    taken = 0
+    while (m := costs.next(scene, (1280, 720), 1280 * 720 // 4)) is not None:
+        seconds = 0.010 + sum(t for name, t in extra.items() if name in m.scene.effects)
+        costs.record(m, seconds + (1.0 if m.warmup else 0.0))  # warm-ups pay the JIT: ignored
+        taken += 1
+    assert taken == 3 * 4 and costs.measure_size == (640, 360)
+    assert costs.costs_ms == pytest.approx({"ao": 4 * 2.0, "soft_shadows": 4 * 5.0})
+    assert costs.next(scene, (1280, 720), 1) is None  # measured: nothing more until the scene changes
+    assert costs.next(scene.with_effect("fog", True), (1280, 720), 1000).variant == WITH
+
+
+def test_no_effects_nothing_to_measure():
+    scene = scene_of("mandelbulb").with_effect("ao", False).with_effect("soft_shadows", False)
+    assert EffectCosts().next(scene, (100, 100), 1000) is None
+
+
+# --- screenshots ----------------------------------------------------------------------------------------
+
+def test_screenshot_names_are_unique_and_nothing_is_overwritten(tmp_path):
+    scene = scene_of("menger")
+    colour = np.full((4, 6, 3), 0.5, np.float32)
+    now = 1_800_000_000.123
+    first = screenshots.write(tmp_path / "shots", colour, scene, now)
+    second = screenshots.write(tmp_path / "shots", colour, scene, now)
+    assert first != second and first.exists() and second.exists()
+    assert re.fullmatch(r"menger-\d{8}-\d{6}-123\.png", first.name) and second.name.endswith("-123-2.png")
+    assert fractalview.load_scene(first) == scene
+
+
+def test_screenshot_folder_that_cannot_be_made_is_one_clear_error(tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    with pytest.raises(OutputError, match="screenshots folder"):
+        screenshots.write(blocker / "shots", np.zeros((2, 2, 3)), scene_of("menger"))
+
+
+def test_screenshot_job_draws_every_tile_of_every_sample():
+    scene = scene_of("menger")
+    job = screenshots.ScreenshotJob(scene, (50, 30), 2, tile=16)
+    assert job.scene.quality["aa"] == 2
+    drawn = []
+
+    def draw(s, image, region, jitter):
+        drawn.append((region, jitter))
+        return np.full((region[3], region[2], 3), 1.0 if jitter == (0.0, 0.0) else 0.5, np.float32)
+
+    while not job.done:
+        job.step(draw)
+    assert job.progress == 1.0 and len(drawn) == 2 * 4 * 2
+    assert job.colour() == pytest.approx(np.full((30, 50, 3), 0.75))
+
+
+def test_screenshot_size_is_checked():
+    with pytest.raises(OutputError):
+        screenshots.ScreenshotJob(scene_of("menger"), (0, 10), 1)
+
+
+# --- bookmarks and settings -----------------------------------------------------------------------------
+
+def test_bookmarks_persist_per_fractal(tmp_path):
+    path = tmp_path / "marks" / "bookmarks.toml"
+    marks = bookmarks_module.Bookmarks(path)
+    camera = scene_of("mandelbulb").camera
+    marks.add("", "mandelbulb", camera)
+    marks.add("close", "mandelbulb", {**camera, "fov": 30.0})
+    marks.add("close", "mandelbulb", {**camera, "fov": 20.0})  # same name: replaced
+    marks.add("other", "menger", camera)
+    again = bookmarks_module.Bookmarks(path)
+    names = [(b.name, b.camera["fov"]) for b in again.for_fractal("mandelbulb")]
+    assert names == [("view 1", 45.0), ("close", 20.0)] and not again.problem
+    assert [b.name for b in again.for_fractal("menger")] == ["other"]
+
+
+def test_unusable_bookmarks_file_is_reported_not_fatal(tmp_path):
+    bad = tmp_path / "bookmarks.toml"
+    bad.write_text("this is [not toml")
+    marks = bookmarks_module.Bookmarks(bad)
+    assert "bookmarks not read" in marks.problem and marks.items == []
+    blocked = bookmarks_module.Bookmarks(tmp_path / "file" / "b.toml")
+    (tmp_path / "file").write_text("")
+    blocked.add("x", "menger", scene_of("menger").camera)
+    assert "bookmarks not saved" in blocked.problem and len(blocked.items) == 1
+
+
+def test_settings_from_the_environment(tmp_path):
+    s = settings.from_environment({"FRACTALVIEW_SCREENSHOTS": str(tmp_path), "FRACTALVIEW_WINDOW": "640x400",
+                                   "FRACTALVIEW_BUDGET_MS": "80", "FRACTALVIEW_SAMPLES": "2",
+                                   "XDG_DATA_HOME": str(tmp_path / "data")})
+    assert s.screenshots == tmp_path and s.window == (640, 400) and s.budget_s == pytest.approx(0.08)
+    assert s.samples == 2 and s.bookmarks == tmp_path / "data" / "fractalview" / "bookmarks.toml"
+    default = settings.from_environment({})
+    assert default.screenshots == Path("screenshots") and default.window == (1280, 720)
+    assert default.frame_log is None and default.ui_map is None
+    with pytest.raises(SceneError, match="FRACTALVIEW_WINDOW"):
+        settings.from_environment({"FRACTALVIEW_WINDOW": "big"})
+    with pytest.raises(SceneError, match="FRACTALVIEW_BUDGET_MS"):
+        settings.from_environment({"FRACTALVIEW_BUDGET_MS": "0"})
+
+
+# --- hot reload -----------------------------------------------------------------------------------------
+
+def test_watcher_sees_edits_additions_and_removals(tmp_path):
+    (tmp_path / "fractals").mkdir()
+    one = tmp_path / "fractals" / "one.glsl"
+    one.write_text("// one\n")
+    watcher = hot_reload.ShaderWatcher(tmp_path, interval_s=0.0)
+    assert watcher.changed() == []
+    one.write_text("// one, edited and longer\n")
+    two = tmp_path / "fractals" / "two.glsl"
+    two.write_text("// two\n")
+    assert watcher.changed() == sorted([one, two])
+    two.unlink()
+    assert watcher.changed() == [two]
+
+
+def test_a_malformed_declaration_is_named_by_file_and_line(tmp_path):
+    (tmp_path / "effects").mkdir()
+    bad = tmp_path / "effects" / "bad.glsl"
+    bad.write_text('// @effect "x"\nuniform float bad_k; // @param min=1 max=2 "no default"\n')
+    assert hot_reload.check_declarations([bad], tmp_path) == "shaders/effects/bad.glsl:2: k has no default="
+    good = tmp_path / "effects" / "good.glsl"
+    good.write_text('// @effect "x"\nuniform float good_k; // @param min=1 max=2 default=1 "fine"\n')
+    assert hot_reload.check_declarations([good], tmp_path) == ""
+
+
+def test_reload_keeps_the_scene_and_fits_it_to_the_declarations():
+    scene = scene_of("mandelbulb")
+    data = scene.to_dict()
+    data["params"]["gone"] = 1.0  # as if a parameter had been removed from the file
+    fitted = hot_reload._fit(data)
+    assert "gone" not in fitted["params"] and fitted["params"]["power"] == scene.params["power"]
+    reloaded, problem = hot_reload.reload([], scene)
+    assert problem == "" and reloaded == scene
+
+
+# --- the window's drawing path, headless ----------------------------------------------------------------
+
+def test_programs_keep_the_last_good_one_when_a_shader_breaks(renderer, monkeypatch):
+    from fractalview.explorer.programs import Programs
+
+    programs = Programs(renderer)
+    scene = scene_of("menger")
+    good = programs.get(scene)
+    assert good is not None and programs.error == ""
+    original = catalog.read_shader
+
+    def broken(name):
+        text = original(name)
+        return text.replace("{", "{ this is not glsl;", 1) if name == "core/lighting.glsl" else text
+
+    monkeypatch.setattr(catalog, "read_shader", broken)
+    programs.invalidate()
+    compiled = renderer.compilations
+    assert programs.get(scene) is good
+    assert re.search(r"shaders/core/lighting\.glsl:\d+", programs.error), programs.error
+    assert programs.get(scene) is good and renderer.compilations == compiled  # not retried every frame
+    monkeypatch.setattr(catalog, "read_shader", original)
+    programs.invalidate()
+    assert programs.get(scene) is not None and programs.error == ""
+
+
+def test_tiles_accumulated_in_place_match_a_render(renderer):
+    """What the window accumulates (tiles drawn at their place, added with blending, divided by the
+    sample count) is what Renderer.render gives for the same scene and samples."""
+    from fractalview.explorer.gl_view import GLView
+    from fractalview.explorer.programs import Programs
+
+    scene = scene_of("mandelbulb").edited("quality", "aa", 2)
+    size = (48, 30)
+    view = GLView(renderer.ctx, renderer)
+    view.resize(size)
+    pair = Programs(renderer).get(scene)
+    scheduler = Scheduler(budget_s=10.0, settle_s=0.0, min_tile=16)
+    scheduler.cost.record(1, 1.0)  # pretend draws are slow, so that the image is cut into tiles
+    for frame, changed in enumerate([True, False, False, False]):
+        scheduler.begin_frame(frame, size, changed, 2)
+        while (job := scheduler.next_job(0.0)) is not None:
+            view.run(job, pair, scene)
+            scheduler.finished(job, 1e-3)
+            if frame == 0:
+                assert job.kind == "preview"
+            else:
+                assert job.kind == "tile" and job.region != (0, 0, *size)
+                scheduler.cost.record(1, 1.0)
+    assert scheduler.status.phase == CONVERGED
+    expected = renderer.render(scene, *size).color
+    assert np.abs(view.read_accumulation() - expected).max() < 1e-4
+    shot = view.draw_offscreen(pair, scene, size, (8, 4, 20, 10), _jitter(0))
+    single = renderer.render(scene.edited("quality", "aa", 1), *size).color
+    assert np.abs(shot - single[4:14, 8:28]).max() < 1e-4
+
+
+# --- the rule of the house ------------------------------------------------------------------------------
+
+def test_explorer_code_names_no_fractal_and_no_effect():
+    names = set(catalog.fractals()) | set(catalog.effects())
+    for path in EXPLORER.glob("*.py"):
+        text = path.read_text()
+        for name in names:
+            assert not re.search(rf"\b{re.escape(name)}\b", text), f"{path.name} names {name!r}"
