@@ -177,6 +177,20 @@ class Explorer:
     def frames(self) -> list[dict]:
         return [json.loads(line) for line in self.log_path.read_text().splitlines() if line.strip()]
 
+    def steady_scene(self, unlike: dict | None = None, what: str = "the scene to change", timeout: float = 20):
+        """The explorer's scene once it differs from `unlike` (if given) and has stopped changing: the
+        view is no longer moving and two looks a few frames apart agree."""
+        if unlike is not None:
+            wait_for(lambda: self.ui()["scene"] != unlike, timeout, what)
+
+        def steady():
+            first = self.ui()
+            if first["phase"] == "moving":
+                return None
+            time.sleep(0.2)
+            return first["scene"] if self.ui()["scene"] == first["scene"] else None
+        return wait_for(steady, timeout, f"{what}: to settle")
+
     def wait_phase(self, phase: str, timeout: float = 60) -> None:
         wait_for(lambda: self.ui()["phase"] == phase, timeout, f"the view to be {phase}")
 

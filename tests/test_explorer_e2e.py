@@ -109,3 +109,98 @@ def test_fly_in_change_power_toggle_shadows_and_screenshot(explorers):
     wait_for(lambda: "soft_shadows" in app.ui()["scene"]["effects"], 10, "undo to restore soft shadows")
 
     assert app.close() == 0, app.text_output()
+
+
+def test_look_orbit_resize_and_reopen_a_screenshot(explorers):
+    app = explorers()
+    start = fractalview.load_scene(MANDELBULB)
+    w, h = app.ui()["window"]
+    opened = app.steady_scene()
+
+    # drag on the fractal (away from the panel): fly mode looks around
+    app.drag((w * 0.65, h * 0.5), (w * 0.9, h * 0.5))
+    camera = app.steady_scene(opened, "the drag to turn the view")["camera"]
+    assert camera["position"] == list(start.camera["position"])  # looking does not move the eye
+    turn = np.subtract(camera["target"], camera["position"])
+    turn /= np.linalg.norm(turn)
+    right = np.cross(forward(start), start.camera["up"])
+    assert np.dot(turn, right / np.linalg.norm(right)) > 0.05, "dragging right did not look right"
+
+    # orbit mode: the same drag swings the eye around the target at the same distance
+    looked = app.ui()["scene"]
+    app.key("o")
+    picked = app.steady_scene(looked, "orbit mode to pick the surface point ahead as its target")
+    before = picked["camera"]
+    assert before["position"] == camera["position"]
+    radius = np.linalg.norm(np.subtract(before["target"], before["position"]))
+    assert radius < np.linalg.norm(np.subtract(camera["target"], camera["position"]))  # on the surface, nearer
+    app.drag((w * 0.6, h * 0.5), (w * 0.85, h * 0.6))
+    after = app.steady_scene(picked, "the drag to orbit")["camera"]
+    assert after["target"] == before["target"]
+    assert np.linalg.norm(np.subtract(after["target"], after["position"])) == pytest.approx(radius, rel=1e-6)
+
+    # resizing the window: the screenshot follows the window's size
+    app.x.xdotool("windowsize", app.window, 500, 320)
+    wait_for(lambda: app.ui()["window"] == [500, 320], 10, "the window to take its new size")
+    shot = app.screenshot()
+    assert image(shot).shape == (320, 500, 3)
+    assert app.close() == 0, app.text_output()
+
+    # `fractalview SHOT.png` reopens exactly that view, and shows the same picture
+    again = explorers(shot, size=(500, 320))
+    assert fractalview.load_scene(again.screenshot()) == fractalview.load_scene(shot)
+    second = again.shots_taken()[0]
+    diff = np.abs(image(second).astype(np.int16) - image(shot))
+    assert diff.mean() < 0.5 and np.mean(diff > 8) < 0.002
+    assert_shows_its_scene(second)
+    assert again.close() == 0, again.text_output()
+
+
+def copy_of_the_checkout(tmp_path):
+    """src/, shaders/ and scenes/ in a scratch folder: a test may break a shader there, not here."""
+    root = tmp_path / "checkout"
+    for folder in ("src", "shaders", "scenes"):
+        shutil.copytree(ROOT / folder, root / folder, ignore=shutil.ignore_patterns("__pycache__"))
+    return root
+
+
+def test_shader_errors_and_bad_scenes_leave_the_view_working(explorers, tmp_path):
+    root = copy_of_the_checkout(tmp_path)
+    app = explorers(root / "scenes" / "mandelbulb.toml", env={"PYTHONPATH": str(root / "src")})
+    shot = app.screenshot()
+
+    # a typo saved into a shader file: the panel names the file and line, the last good program draws on
+    lighting = root / "shaders" / "core" / "lighting.glsl"
+    good = lighting.read_text()
+    lines = good.splitlines()
+    broken_line = next(i for i, line in enumerate(lines) if line.strip().startswith("vec3 ") and "(" in line)
+    lines.insert(broken_line + 1, "    this is not glsl;")
+    lighting.write_text("\n".join(lines) + "\n")
+    problem = wait_for(lambda: [p for p in app.ui()["problems"] if "shaders/core/lighting.glsl:" in p], 30,
+                       "the compile error to show in the panel")
+    assert f"shaders/core/lighting.glsl:{broken_line + 2}" in problem[0], problem
+    after = app.screenshot()
+    assert np.abs(image(after).astype(np.int16) - image(shot)).mean() < 0.5, "the last good program stopped"
+
+    # saved again, fixed: the problem goes away
+    lighting.write_text(good)
+    wait_for(lambda: not app.ui()["problems"], 30, "the fixed shader to clear the problem")
+
+    # a scene that does not load: the current one stays, and the panel says why
+    broken = tmp_path / "broken.toml"
+    broken.write_text('fractal = "mandelbulb"\n[params]\npower = 99\n')
+    scene_before = app.ui()["scene"]
+    app.click(*centre(app.reveal("header.files")))
+    field = app.reveal("field.open")
+    app.click(*centre(field))
+    app.x.xdotool("type", "--delay", "20", str(broken))
+    app.click(*centre(app.reveal("button.open")))
+    problem = wait_for(lambda: [p for p in app.ui()["problems"] if "power" in p], 20, "the load error")
+    assert str(broken) in problem[0] and "above the maximum" in problem[0]
+    assert app.ui()["scene"] == scene_before
+    assert app.close() == 0, app.text_output()
+
+
+def centre(rect):
+    x, y, w, h = rect
+    return x + w / 2, y + h / 2

@@ -51,6 +51,11 @@ class Stats:
     frame_ms: float = 0.0  # whole frame: input, panel, fractal, present, swap
     render_ms: float = 0.0  # the fractal's draws alone
 
+    @property
+    def overhead_s(self) -> float:
+        """What a frame costs besides the fractal: the panel, composing, swapping."""
+        return max(0.0, self.frame_ms - self.render_ms) / 1000.0
+
     def update(self, frame_s: float, render_s: float) -> None:
         w = 0.2 if self.frame_ms else 1.0
         self.frame_ms += w * (1000.0 * frame_s - self.frame_ms)
@@ -71,6 +76,7 @@ class App:
         self.still_samples = settings.samples
         self.quit = False
         self.undo = UndoStack(scene)
+        self.frame_budget_s = settings.budget_s  # for the whole frame; the fractal gets what is left
         self.scheduler = Scheduler(budget_s=settings.budget_s)
         self.effect_costs = EffectCosts()
         self.bookmarks = Bookmarks(settings.bookmarks)
@@ -171,6 +177,7 @@ class App:
         render_s, jobs = 0.0, 0
         fb = self.framebuffer_size
         if fb[0] > 0 and fb[1] > 0:  # a minimised window has no framebuffer
+            self.scheduler.budget_s = max(0.4 * self.frame_budget_s, self.frame_budget_s - self.stats.overhead_s)
             self.view.resize(fb)
             render_s, jobs = self._draw_fractal(now, fb)
             self.view.present(fb)
@@ -319,7 +326,7 @@ class App:
             elif kind == "stop_at_surface":
                 self.controller.stop_at_surface = args[0]
             elif kind == "budget_ms":
-                self.scheduler.budget_s = args[0] / 1000.0
+                self.frame_budget_s = args[0] / 1000.0
             elif kind == "still_samples":
                 self.still_samples = args[0]
             elif kind == "undo":

@@ -1,9 +1,11 @@
 """The GL side of the window: the buffers the progressive scheduler's jobs draw into, and the picture
 put on the screen under the panel.
 
-    preview   a window-sized texture; a preview job draws a reduced image into its lower-left corner
+    preview   a window-sized 8-bit texture; a preview job draws a reduced image into its lower-left corner
     accum     a window-sized float texture; tile jobs add their colour in place (alpha counts samples)
-    screen    accum / alpha where a pixel has samples, else the preview scaled up
+    display   8-bit, window-sized: accum / alpha where a pixel has samples, else the preview scaled up;
+              recomposed only where this frame's draws landed, then copied to the window every frame
+              (composing the whole window costs about 20 ms on llvmpipe; the copy about 1 ms)
 
 Jobs draw with an explicit program (Programs keeps the last good one when a shader breaks), using the
 renderer's own uniforms, so the window shows exactly what `fractalview render` would.
@@ -30,9 +32,10 @@ uniform sampler2D u_accum;
 uniform sampler2D u_preview;
 uniform vec2 u_size;          // the window's framebuffer, in pixels
 uniform vec2 u_preview_size;  // the part of the preview texture that holds the latest preview
+uniform bool u_accumulating;  // false while moving: the accumulation is empty
 out vec4 colour;
 void main() {
-    vec4 a = texelFetch(u_accum, ivec2(gl_FragCoord.xy), 0);
+    vec4 a = u_accumulating ? texelFetch(u_accum, ivec2(gl_FragCoord.xy), 0) : vec4(0.0);
     if (a.a > 0.0) {
         colour = vec4(a.rgb / a.a, 1.0);
     } else {
@@ -54,6 +57,7 @@ class GLView:
         self._tile_fbo = None
         self._tile_size = (0, 0)
         self._accum_empty = True
+        self._dirty: list[int] | None = None  # x0, y0, x1, y1 (GL, from the bottom) to recompose
 
     # --- buffers ------------------------------------------------------------------------------------
 
@@ -64,15 +68,18 @@ class GLView:
         for thing in self._buffers:
             thing.release()
         w, h = size
-        self.preview = self.ctx.texture((w, h), 4, dtype="f4")
+        self.preview = self.ctx.texture((w, h), 4)  # 8-bit: llvmpipe filters these several times faster
         self.preview.filter = (moderngl.LINEAR, moderngl.LINEAR)
         self.preview_fbo = self.ctx.framebuffer(color_attachments=[self.preview])
         self.accum = self.ctx.texture((w, h), 4, dtype="f4")
         self.accum.filter = (moderngl.NEAREST, moderngl.NEAREST)
         self.accum_fbo = self.ctx.framebuffer(color_attachments=[self.accum])
-        self._buffers = [self.preview_fbo, self.preview, self.accum_fbo, self.accum]
+        self.display = self.ctx.texture((w, h), 4)
+        self.display_fbo = self.ctx.framebuffer(color_attachments=[self.display])
+        self._buffers = [self.preview_fbo, self.preview, self.accum_fbo, self.accum, self.display_fbo, self.display]
         self.size, self.preview_size = size, (1, 1)
         self.preview_fbo.clear(0.0, 0.0, 0.0, 0.0)
+        self.display_fbo.clear(0.0, 0.0, 0.0, 1.0)
         self.discard_accumulation()
 
     def _unbind(self) -> None:
@@ -106,6 +113,7 @@ class GLView:
             self.preview_size = job.image
             if not self._accum_empty:  # what was accumulated belongs to another view
                 self.discard_accumulation()
+            self._touch(0, 0, *self.size)
             return
         if job.restart:
             self.discard_accumulation()
@@ -118,23 +126,37 @@ class GLView:
             self.draw(pair, scene, job.image, job.region, self.accum_fbo, (x, self.size[1] - y - h), job.jitter)
         finally:
             self.ctx.disable(moderngl.BLEND)
+        self._touch(x, self.size[1] - y - h, x + w, self.size[1] - y)
+
+    def _touch(self, x0: int, y0: int, x1: int, y1: int) -> None:
+        d = self._dirty
+        self._dirty = [x0, y0, x1, y1] if d is None else [min(d[0], x0), min(d[1], y0), max(d[2], x1), max(d[3], y1)]
 
     def discard_accumulation(self) -> None:
         self.accum_fbo.clear(0.0, 0.0, 0.0, 0.0)
         self._accum_empty = True
+        self._touch(0, 0, *self.size)
 
     def present(self, framebuffer_size: tuple[int, int]) -> None:
         """Put the picture on the window's framebuffer (the panel is drawn over it afterwards)."""
         self.ctx.disable(moderngl.BLEND)
-        self.ctx.screen.use()
+        if self._dirty is not None:
+            x0, y0, x1, y1 = self._dirty
+            self._dirty = None
+            self.display_fbo.use()
+            self.ctx.viewport = (x0, y0, x1 - x0, y1 - y0)
+            self.accum.use(0)
+            self.preview.use(1)
+            self._present["u_accum"].value = 0
+            self._present["u_preview"].value = 1
+            self._present["u_accumulating"].value = not self._accum_empty
+            self._present["u_size"].value = tuple(float(v) for v in self.size)
+            self._present["u_preview_size"].value = tuple(float(v) for v in self.preview_size)
+            self._present_vao.render(moderngl.TRIANGLES, vertices=3)
+        if framebuffer_size == self.size:
+            self.ctx.copy_framebuffer(self.ctx.screen, self.display_fbo)
+        self.ctx.screen.use()  # the panel is drawn next, into the window
         self.ctx.viewport = (0, 0, *framebuffer_size)
-        self.accum.use(0)
-        self.preview.use(1)
-        self._present["u_accum"].value = 0
-        self._present["u_preview"].value = 1
-        self._present["u_size"].value = tuple(float(v) for v in self.size)
-        self._present["u_preview_size"].value = tuple(float(v) for v in self.preview_size)
-        self._present_vao.render(moderngl.TRIANGLES, vertices=3)
 
     # --- reading back -------------------------------------------------------------------------------
 

@@ -83,7 +83,7 @@ class Panel:
                     self._section(app, name, intents)
             self._quality(app, intents)
             self._files(app, intents)
-            if imgui.collapsing_header("Keys and mouse"):
+            if self._header("Keys and mouse", "keys"):
                 imgui.text_unformatted(KEYS)
             imgui.pop_item_width()
         imgui.end()
@@ -118,7 +118,7 @@ class Panel:
             imgui.pop_text_wrap_pos()
 
     def _fractal(self, app, intents) -> None:
-        if not imgui.collapsing_header("Fractal", OPEN):
+        if not self._header("Fractal", "fractal", OPEN):
             return
         fractals = catalog.fractals()
         names = list(fractals)
@@ -137,7 +137,7 @@ class Panel:
         if not hybrid or HYBRID not in catalog.sections():
             return
         unit = catalog.sections()[HYBRID]
-        if not imgui.collapsing_header(f"Hybrid with {hybrid['formula']}", OPEN):
+        if not self._header(f"Hybrid with {hybrid['formula']}", "hybrid", OPEN):
             return
         if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
             imgui.set_tooltip(unit.help)
@@ -148,7 +148,7 @@ class Panel:
             self._params(formula.params, hybrid["params"], (f"{HYBRID}.params",), intents)
 
     def _effects(self, app, intents) -> None:
-        if not imgui.collapsing_header("Effects", OPEN):
+        if not self._header("Effects", "effects", OPEN):
             return
         scene, effects = app.scene, catalog.effects()
         for name, unit in effects.items():
@@ -174,7 +174,7 @@ class Panel:
             imgui.text_colored(DIM, f"costs: ms per {fw}x{fh} frame, timed at {w}x{h}")
 
     def _camera(self, app, intents) -> None:
-        if not imgui.collapsing_header("Camera and views"):
+        if not self._header("Camera and views", "camera"):
             return
         controller = app.controller
         if imgui.radio_button("fly", controller.mode == FLY):
@@ -217,24 +217,26 @@ class Panel:
 
     def _section(self, app, name: str, intents) -> None:
         unit = catalog.sections()[name]
-        if imgui.collapsing_header(name.capitalize()):
+        if self._header(name.capitalize(), name):
             if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
                 imgui.set_tooltip(unit.help)
             self._params(section_params(name), getattr(app.scene, name), (name,), intents)
 
     def _quality(self, app, intents) -> None:
-        if not imgui.collapsing_header("Quality"):
+        if not self._header("Quality", "quality"):
             return
         stats, status = app.stats, app.scheduler.status
-        imgui.text(f"frame {stats.frame_ms:.1f} ms (fractal {stats.render_ms:.1f} ms)")
+        imgui.text(f"frame {stats.frame_ms:.1f} ms (fractal {stats.render_ms:.1f} ms, "
+                   f"budget {app.scheduler.budget_s * 1000:.0f} ms)")
         imgui.text(f"drawing {status.resolution[0]}x{status.resolution[1]} of {app.framebuffer_size[0]}x"
                    f"{app.framebuffer_size[1]}, {status.describe()}")
         imgui.text_colored(DIM, f"programs compiled: {app.renderer.compilations}")
-        changed, budget = imgui.slider_float("frame budget ms", app.scheduler.budget_s * 1000.0, 5.0, 500.0,
+        changed, budget = imgui.slider_float("frame budget ms", app.frame_budget_s * 1000.0, 5.0, 500.0,
                                              "%.0f", int(imgui.SliderFlags_.logarithmic))
         self.widgets.record("explorer.budget")
         if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
-            imgui.set_tooltip("Time for the fractal per frame while moving: sets the preview resolution")
+            imgui.set_tooltip("Frame time to hold while moving: the preview resolution is chosen so that\n"
+                              "the fractal's draws fit what the panel and the window leave of it")
         if changed:
             intents.append(("budget_ms", budget))
         changed, samples = imgui.slider_int("samples when still", app.still_samples, 1, 64)
@@ -246,7 +248,7 @@ class Panel:
         self._params(section_params("quality"), app.scene.quality, ("quality",), intents)
 
     def _files(self, app, intents) -> None:
-        if not imgui.collapsing_header("Files and screenshots"):
+        if not self._header("Files and screenshots", "files"):
             return
         fields = self.fields
         _, fields.open_path = imgui.input_text("##open", fields.open_path)
@@ -276,6 +278,11 @@ class Panel:
             imgui.push_text_wrap_pos(0.0)
             imgui.text_colored(GREEN, f"wrote {app.last_screenshot}")
             imgui.pop_text_wrap_pos()
+
+    def _header(self, label: str, widget_id: str, flags: int = 0) -> bool:
+        is_open = imgui.collapsing_header(f"{label}##{widget_id}", flags)
+        self.widgets.record(f"header.{widget_id}")
+        return is_open
 
     # --- parameters ------------------------------------------------------------------------------------
 

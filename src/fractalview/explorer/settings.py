@@ -2,7 +2,7 @@
 
     FRACTALVIEW_SCREENSHOTS   folder for screenshots (default ./screenshots)
     FRACTALVIEW_WINDOW        initial window size, WIDTHxHEIGHT (default 1280x720)
-    FRACTALVIEW_BUDGET_MS     frame-time budget for drawing the fractal, ms (default 50)
+    FRACTALVIEW_BUDGET_MS     frame time to hold while moving, ms (default 66)
     FRACTALVIEW_SAMPLES       jittered samples accumulated when the view is still (default 4)
     FRACTALVIEW_BOOKMARKS     bookmarks file (default $XDG_DATA_HOME/fractalview/bookmarks.toml)
     FRACTALVIEW_FRAME_LOG     if set, a file that gets one JSON line per frame (timings, state)
@@ -35,7 +35,7 @@ def from_environment(env: dict[str, str] | None = None) -> Settings:
     return Settings(
         screenshots=Path(env.get("FRACTALVIEW_SCREENSHOTS") or "screenshots"),
         window=_size(env.get("FRACTALVIEW_WINDOW", "1280x720")),
-        budget_s=_number(env, "FRACTALVIEW_BUDGET_MS", 50.0, 1.0, 1000.0) / 1000.0,
+        budget_s=_number(env, "FRACTALVIEW_BUDGET_MS", 66.0, 5.0, 1000.0) / 1000.0,
         samples=int(_number(env, "FRACTALVIEW_SAMPLES", 4, 1, 256)),
         bookmarks=Path(env["FRACTALVIEW_BOOKMARKS"]) if env.get("FRACTALVIEW_BOOKMARKS")
         else data_home / "fractalview" / "bookmarks.toml",
