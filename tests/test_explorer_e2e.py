@@ -128,6 +128,9 @@ def test_look_orbit_resize_and_reopen_a_screenshot(explorers):
 
     # orbit mode: the same drag swings the eye around the target at the same distance
     looked = app.ui()["scene"]
+    app.key("b")  # bookmark this view
+    marks = app.folder / "bookmarks.toml"
+    wait_for(lambda: marks.exists() and "view 1" in marks.read_text(), 10, "the bookmark to be saved")
     app.key("o")
     picked = app.steady_scene(looked, "orbit mode to pick the surface point ahead as its target")
     before = picked["camera"]
@@ -138,6 +141,27 @@ def test_look_orbit_resize_and_reopen_a_screenshot(explorers):
     after = app.steady_scene(picked, "the drag to orbit")["camera"]
     assert after["target"] == before["target"]
     assert np.linalg.norm(np.subtract(after["target"], after["position"])) == pytest.approx(radius, rel=1e-6)
+
+    # Ctrl+click on a slider types a value
+    orbited = app.ui()["scene"]
+    x0, y0, sw, sh = app.reveal("params.power")
+    app.move_pointer(x0 + sw / 2, y0 + sh / 2)
+    app.x.xdotool("keydown", "ctrl")
+    app.x.xdotool("click", 1)
+    app.x.xdotool("keyup", "ctrl")
+    wait_for(lambda: app.ui()["typing"], 10, "the slider to take typed input")
+    app.x.xdotool("key", "ctrl+a", "BackSpace")
+    app.x.xdotool("type", "--delay", "30", "6.5")
+    app.key("Return")
+    typed = app.steady_scene(orbited, "the typed power")
+    assert typed["params"]["power"] == pytest.approx(6.5) and typed["camera"] == orbited["camera"]
+
+    # 1 goes back to the bookmarked view, R to the view the scene opened with
+    app.key("1")
+    restored = app.steady_scene(typed, "the bookmark to be restored")
+    assert restored["camera"] == looked["camera"]
+    app.key("r")
+    assert app.steady_scene(restored, "the view to be reset")["camera"] == opened["camera"]
 
     # resizing the window: the screenshot follows the window's size
     app.x.xdotool("windowsize", app.window, 500, 320)

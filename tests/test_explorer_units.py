@@ -515,3 +515,72 @@ def test_explorer_code_names_no_fractal_and_no_effect():
         text = path.read_text()
         for name in names:
             assert not re.search(rf"\b{re.escape(name)}\b", text), f"{path.name} names {name!r}"
+
+
+# --- input ----------------------------------------------------------------------------------------------
+
+class FakeBackend:
+    """Stands in for imgui_bundle's GlfwRenderer: records what was forwarded to imgui."""
+
+    def __init__(self):
+        self.forwarded = []
+
+    def __getattr__(self, name):
+        return lambda *args: self.forwarded.append(name)
+
+
+@pytest.fixture
+def gathered_input():
+    from imgui_bundle import imgui
+
+    from fractalview.explorer.input import Input
+
+    context = imgui.create_context()
+    yield Input(FakeBackend())
+    imgui.destroy_context(context)
+
+
+def test_a_tap_within_one_slow_frame_still_moves(gathered_input):
+    import glfw
+
+    keys = gathered_input
+    keys._key(None, glfw.KEY_W, 0, glfw.PRESS, 0)
+    keys._key(None, glfw.KEY_W, 0, glfw.RELEASE, 0)
+    frame = keys.take()
+    assert frame.movement.forward == 1 and [p.key for p in frame.presses] == [glfw.KEY_W]
+    assert not keys.take().movement  # and only for that frame
+    assert "keyboard_callback" in keys.backend.forwarded  # imgui saw it too
+
+
+def test_held_keys_shift_and_ctrl(gathered_input):
+    import glfw
+
+    keys = gathered_input
+    for key in (glfw.KEY_D, glfw.KEY_SPACE, glfw.KEY_LEFT_SHIFT):
+        keys._key(None, key, 0, glfw.PRESS, 0)
+    frame = keys.take()
+    assert (frame.movement.right, frame.movement.up, frame.fast, frame.holding) == (1, 1, True, True)
+    assert keys.take().movement.right == 1  # still held
+    keys._key(None, glfw.KEY_LEFT_CONTROL, 0, glfw.PRESS, 0)
+    keys._key(None, glfw.KEY_S, 0, glfw.PRESS, glfw.MOD_CONTROL)
+    frame = keys.take()
+    assert not frame.movement  # Ctrl+S saves, it does not fly backwards
+    assert frame.presses[-1].key == glfw.KEY_S and frame.presses[-1].ctrl
+
+
+def test_drags_scrolls_and_drops(gathered_input):
+    import glfw
+
+    mouse = gathered_input
+    mouse._cursor_pos(None, 100, 100)
+    mouse._button(None, glfw.MOUSE_BUTTON_LEFT, glfw.PRESS, 0)
+    mouse._cursor_pos(None, 110, 95)
+    mouse._cursor_pos(None, 130, 90)
+    mouse._scroll_event(None, 0, 2)
+    mouse._drop(None, ["/some/scene.toml"])
+    frame = mouse.take()
+    assert frame.look == (30, -10) and frame.scroll == 2 and frame.drops == ["/some/scene.toml"]
+    mouse._button(None, glfw.MOUSE_BUTTON_LEFT, glfw.RELEASE, 0)
+    mouse._cursor_pos(None, 200, 200)
+    frame = mouse.take()
+    assert frame.look == (0, 0) and not frame.holding and frame.drops == []

@@ -95,17 +95,19 @@ class App:
     # --- setting up and tearing down ------------------------------------------------------------------
 
     def _open_window(self) -> None:
+        glfw.ERROR_REPORTING = "ignore"  # a failure becomes one line below, not a Python warning
         if not glfw.init():
-            raise ContextError("cannot open a window: GLFW could not initialise (is DISPLAY set? "
-                               "`fractalview render` works without a display)")
+            raise ContextError(f"cannot open a window: {_glfw_error()} (`fractalview render` needs no display)")
         glfw.window_hint(glfw.CONTEXT_VERSION_MAJOR, 3)
         glfw.window_hint(glfw.CONTEXT_VERSION_MINOR, 3)
         glfw.window_hint(glfw.OPENGL_PROFILE, glfw.OPENGL_CORE_PROFILE)
         glfw.window_hint(glfw.OPENGL_FORWARD_COMPAT, True)
         self.window = glfw.create_window(*self.settings.window, self._title(), None, None)
         if not self.window:
+            problem = _glfw_error()
             glfw.terminate()
-            raise ContextError("cannot open a window with OpenGL 3.3 core (on Debian: scripts/install-system-deps.sh)")
+            raise ContextError(f"cannot open a window with OpenGL 3.3 core: {problem} "
+                               "(on Debian: scripts/install-system-deps.sh)")
         glfw.make_context_current(self.window)
         glfw.swap_interval(1)
         self.ctx = moderngl.create_context()
@@ -159,7 +161,8 @@ class App:
         glfw.post_empty_event()
 
     def _idle(self) -> bool:
-        return not (self.scheduler.busy or self.screenshot or self.effect_costs.measuring or self.input.held
+        measuring = self.effect_costs.measuring and not self.problems()
+        return not (self.scheduler.busy or self.screenshot or measuring or self.input.held
                     or self.undo.current != self.scene)
 
     def frame(self, now: float, dt: float) -> tuple[float, int]:
@@ -239,6 +242,8 @@ class App:
         return used
 
     def _measure_effects(self, size: tuple[int, int]) -> float:
+        if self.problems():  # a broken shader (or scene) would be timed as nothing
+            return 0.0
         pixels = int(0.5 * self.scheduler.budget_s / max(self.scheduler.cost.per_pixel, 1e-12))
         measurement = self.effect_costs.next(self.scene, size, pixels)
         if measurement is None:
@@ -261,8 +266,8 @@ class App:
     def _handle_input(self, gathered: FrameInput, dt: float) -> None:
         for press in gathered.presses:
             self._shortcut(press)
-        for path in gathered.drops[:1]:
-            self._open(path)
+        for path in gathered.drops[:1]:  # a drop of several files opens the first
+            self._apply(("open", path))
         camera = self.scene.camera
         controller = self.controller
         if gathered.movement:
@@ -459,14 +464,22 @@ class App:
         path = self.settings.ui_map
         if path is None:
             return
-        data = {"window": list(self.window_size), "widgets": self.panel.rects,
-                "scene": self.scene.to_dict(), "phase": self.scheduler.phase, "problems": self.problems()}
+        data = {"window": list(self.window_size), "widgets": self.panel.rects, "scene": self.scene.to_dict(),
+                "phase": self.scheduler.phase, "problems": self.problems(),
+                "typing": imgui.get_io().want_text_input}
         if data == self._ui_map_written:
             return
         tmp = path.with_name(path.name + ".tmp")
         tmp.write_text(json.dumps(data))
         os.replace(tmp, path)
         self._ui_map_written = data
+
+
+def _glfw_error() -> str:
+    _, description = glfw.get_error()
+    if isinstance(description, bytes):
+        description = description.decode(errors="replace")
+    return description or "GLFW could not initialise"
 
 
 def _save_path(scene: Scene, source: str | None) -> str:

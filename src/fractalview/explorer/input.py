@@ -87,8 +87,7 @@ class Input:
         self.backend.mouse_button_callback(window, button, action, mods)
         if action == glfw.PRESS and self._dragging is None and not imgui.get_io().want_capture_mouse:
             if button in (glfw.MOUSE_BUTTON_LEFT, glfw.MOUSE_BUTTON_RIGHT):
-                self._dragging = button
-                self._cursor = glfw.get_cursor_pos(window)
+                self._dragging = button  # motion from the last known pointer position counts from now
         elif action == glfw.RELEASE and button == self._dragging:
             self._dragging = None
 

@@ -166,7 +166,7 @@ class Panel:
                 imgui.indent()
                 self._params(unit.params, scene.effects[name], ("effects", name), intents)
                 imgui.unindent()
-        if app.effect_costs.measuring:
+        if app.effect_costs.measuring and not app.problems():
             imgui.text_colored(DIM, "measuring effect costs...")
         elif app.effect_costs.costs_ms:
             w, h = app.effect_costs.measure_size
@@ -303,4 +303,6 @@ class Panel:
 
 def _cost(app, name: str) -> str:
     cost = app.effect_costs.costs_ms.get(name)
-    return "" if cost is None else f"{cost:.1f} ms"
+    if cost is None:
+        return ""
+    return f"{cost:.1f} ms" if cost == cost else "? ms"
