@@ -1,7 +1,8 @@
 // @section hybrid "Two formulas chained in one orbit with one running derivative (scenes with a [hybrid] table)"
-// The glue the shader builder writes for a hybrid calls FIRST_iterate or SECOND_iterate for each
-// iteration, as hybrid_second_at() says, then hybrid_distance(). A formula takes part by providing
-// void NAME_iterate(inout vec3 z, inout float dr, vec3 c): one step z -> f(z) + c, dr -> |f'| dr + 1.
+// The glue the shader builder writes for a hybrid calls FIRST_map or SECOND_map for each iteration, as
+// hybrid_second_at() says, adds c (the point) and 1 to the derivative, then takes hybrid_distance().
+// A formula takes part by declaring `// @fractal hybrid=true` and providing
+// void NAME_map(inout vec3 z, inout float dr): one step z -> f(z), dr -> |f'| dr, without the constant.
 uniform int hybrid_iterations;       // @param min=1 max=64 default=12 "Iterations of the chained orbit"
 uniform int hybrid_first_iterations; // @param min=0 max=64 default=2 "ranges: iterations of the first formula before the second takes over"
 uniform float hybrid_bailout;        // @param min=2 max=1000 default=8 "Escape radius of the chained orbit"

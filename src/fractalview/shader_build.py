@@ -32,8 +32,9 @@ real scene_de(vec3r point, inout Orbit orbit) {{
     orbit.degree = 2.0;
     int count = iteration_limit(hybrid_iterations);
     for (int i = 0; i < count && r <= hybrid_bailout; i++) {{
-        if (hybrid_second_at(i)) {second}_iterate(z, dr, c); else {first}_iterate(z, dr, c);
-        dr = min(dr, SAFE_HUGE);
+        if (hybrid_second_at(i)) {second}_map(z, dr); else {first}_map(z, dr);
+        z += c;
+        dr = min(dr + 1.0, SAFE_HUGE);
         r = length(z);
         orbit_step(orbit, z);
     }}

@@ -20,7 +20,7 @@ def reference(fractal: str) -> ModuleType:
 
 class SceneReference:
     """The float64 DE of a whole scene: its fractal's reference module, or a hybrid of two modules'
-    iterate(z, dr, c, params) steps chained as shaders/core/hybrid.glsl chains them."""
+    map(z, dr, params) steps chained as shaders/core/hybrid.glsl chains them."""
 
     def __init__(self, scene):
         self.scene = scene
@@ -43,8 +43,8 @@ class SceneReference:
                 break
             second = (i % 2 == 1) if h["mode"] == "alternate" else (i >= h["first_iterations"])
             module, params = (self.second, h["params"]) if second else (self.first, self.scene.params)
-            z[live], dr[live] = module.iterate(z[live], dr[live], c[live], dict(params))
-            dr = np.minimum(dr, 1e30)
+            mapped, derivative = module.map(z[live], dr[live], dict(params))
+            z[live], dr[live] = mapped + c[live], np.minimum(derivative + 1.0, 1e30)
             r[live] = np.linalg.norm(z[live], axis=1)
         return r, dr
 

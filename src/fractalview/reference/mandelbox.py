@@ -54,14 +54,20 @@ def bound(params: Mapping[str, Any]) -> float:
     return float(min(np.linalg.norm(axis_bounds(params)), BOUND_CAP))
 
 
+def map(z: np.ndarray, dr: np.ndarray, params: Mapping[str, Any]) -> tuple[np.ndarray, np.ndarray]:
+    """One step without the constant, as mandelbox_map() in the GLSL: box fold, sphere fold, scale."""
+    s, limit = float(params["scale"]), float(params["fold_limit"])
+    mr2, fr2 = float(params["min_radius"]) ** 2, float(params["fixed_radius"]) ** 2
+    z = 2.0 * np.clip(z, -limit, limit) - z  # box fold
+    r2 = np.einsum("ij,ij->i", z, z)
+    k = np.where(r2 < mr2, fr2 / mr2, np.where(r2 < fr2, fr2 / np.maximum(r2, 1e-300), 1.0))  # sphere fold
+    return s * (z * k[:, None]), dr * k * abs(s)
+
+
 def _orbit(points: np.ndarray, params: Mapping[str, Any]) -> tuple[np.ndarray, np.ndarray]:
     """The DE max over j of (r_j - R) / dr_j, and whether the orbit stayed within R = bound() for all
     the iterations. Each orbit runs until the iteration count, or EXTRA iterations past its escape."""
     p = np.asarray(points, np.float64).reshape(-1, 3)
-    s = float(params["scale"])
-    limit = float(params["fold_limit"])
-    mr2 = float(params["min_radius"]) ** 2
-    fr2 = float(params["fixed_radius"]) ** 2
     julia = bool(params["julia"])
     c = np.broadcast_to(np.asarray(params["julia_c"], np.float64), p.shape) if julia else p
     escape = bound(params)
@@ -74,12 +80,9 @@ def _orbit(points: np.ndarray, params: Mapping[str, Any]) -> tuple[np.ndarray, n
         live = since < EXTRA
         if not live.any():
             break
-        zl = z[live]
-        zl = 2.0 * np.clip(zl, -limit, limit) - zl  # box fold
-        r2 = np.einsum("ij,ij->i", zl, zl)
-        k = np.where(r2 < mr2, fr2 / mr2, np.where(r2 < fr2, fr2 / np.maximum(r2, 1e-300), 1.0))  # sphere fold
-        zl = s * (zl * k[:, None]) + c[live]
-        dr[live] = dr[live] * k * abs(s) + (0.0 if julia else 1.0)
+        zl, dr[live] = map(z[live], dr[live], params)
+        zl = zl + c[live]
+        dr[live] = dr[live] + (0.0 if julia else 1.0)
         z[live] = zl
         r[live] = np.linalg.norm(zl, axis=1)
         best[live] = np.maximum(best[live], (r[live] - escape) / dr[live])
