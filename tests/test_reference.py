@@ -20,7 +20,8 @@ def outside_points(name, count, seed):
     ref, params = reference(name), dict(scene_of(name).params)
     radius = ref.bound(params)
     rng = np.random.default_rng(seed)
-    points = rng.uniform(-radius, radius, (count * 4, 3))
+    # Rounded to float32 first: the probe reads float32 points, and the reference must judge the same ones.
+    points = rng.uniform(-radius, radius, (count * 4, 3)).astype(np.float32).astype(np.float64)
     return points[~ref.inside(points, params)][:count], rng
 
 
