@@ -78,3 +78,20 @@ def test_nothing_of_the_set_lies_outside_its_bound(renderer, name):
     assert not ref.inside(directions * radii, params).any()
     shader_bound = renderer.probe_bound(scene)
     assert abs(shader_bound - ref.bound(params)) <= 1e-5 * ref.bound(params), "shader and reference bounds differ"
+
+
+def double_capable():
+    return [n for n in fractal_names() if "double" in catalog.fractals()[n].attrs.get("precision", "")]
+
+
+@pytest.mark.parametrize("name", double_capable())
+def test_double_precision_de_agrees_at_least_as_well(renderer, name):
+    ref, scene = reference(name), scene_of(name)
+    points, _ = outside_points(name, 600, seed=13)
+    expected = ref.de(points, dict(scene.params))
+    single, _ = renderer.probe(scene, points)
+    double, _ = renderer.probe(scene.edited("quality", "precision", "double"), points)
+    assert np.isfinite(double).all()
+    assert np.abs(double - expected).max() <= max(np.abs(single - expected).max(), 1e-7)
+    frame = renderer.render(scene.edited("quality", "precision", "double"), 32, 18)
+    assert np.abs(frame.color - renderer.render(scene, 32, 18).color).mean() < 0.01

@@ -1,4 +1,4 @@
-// @fractal "Knighty's kaleidoscopic IFS: fold into a polyhedral group's fundamental domain, rotate, scale about a point"
+// @fractal precision=float,double "Knighty's kaleidoscopic IFS: fold into a polyhedral group's fundamental domain, rotate, scale about a point"
 // DE: (|z_n| - radius) / scale^n, the exact distance to a ball in the last iteration's space divided back.
 // The set is defined as the points whose iterate z_n lies in that ball (reference/kifs.py's inside()).
 // Step factor 1: the folds are reflections applied on one side of their mirrors (1-Lipschitz), the
@@ -30,28 +30,28 @@ vec3 kifs_mirror(int k) {
     return vec3(-0.5, -0.80901699, 0.30901699);
 }
 
-void kifs_fold(inout vec3 p, int k, vec3 nc) {
+void kifs_fold(inout vec3r p, int k, vec3r nc) {
     for (int i = 0; i < k; i++) {
         p.xy = abs(p.xy);
         p -= 2.0 * min(0.0, dot(p, nc)) * nc;
     }
 }
 
-float kifs_de(vec3 p, inout Orbit orbit) {
-    float s = kifs_scale;
-    orbit.degree = s;
+real kifs_de(vec3r p, inout Orbit orbit) {
+    real s = real(kifs_scale);
+    orbit.degree = kifs_scale;
     int k = 3 + clamp(kifs_folds, 0, 2);
-    vec3 nc = kifs_mirror(k);
-    mat3 twist = rotation_xyz(kifs_rotation);
-    vec3 c = kifs_offset * (s - 1.0);
-    vec3 z = p;
-    float scale = 1.0;
+    vec3r nc = vec3r(kifs_mirror(k));
+    mat3r twist = mat3r(rotation_xyz(kifs_rotation));
+    vec3r c = vec3r(kifs_offset) * (s - 1.0);
+    vec3r z = p;
+    real scale = 1.0;
     int count = iteration_limit(kifs_iterations);
     for (int i = 0; i < count; i++) {
         kifs_fold(z, k, nc);
         z = s * (twist * z) - c;
         scale *= s;
-        orbit_step(orbit, z);
+        orbit_step(orbit, vec3(z));
     }
-    return (length(z) - kifs_radius) / scale;
+    return (length(z) - real(kifs_radius)) / scale;
 }
