@@ -12,6 +12,7 @@ from __future__ import annotations
 import ctypes
 import json
 import os
+import random
 import shutil
 import signal
 import subprocess
@@ -46,24 +47,49 @@ def wait_for(condition, timeout: float, what: str, interval: float = 0.05):
 
 
 class XServer:
+    """A private Xvfb, started with -noreset: without it the server resets whenever its last client
+    disconnects (each xdotool call is a client), and a connection made during a reset is refused, so one
+    launch in a few dozen failed to open the display. The display number is drawn from a high range so
+    as not to meet anyone else's server."""
+
     def __init__(self, width: int = 1024, height: int = 768):
         require_tools()
+        problems = []
+        for _ in range(10):
+            number = random.randrange(1000, 30000)
+            if self._start(number, width, height, problems):
+                self.display = f":{number}"
+                break
+        else:
+            raise AssertionError("Xvfb did not start: " + " | ".join(problems[-3:]))
+        wait_for(self._answers, 20, f"the X server on {self.display} to answer")
+
+    def _start(self, number: int, width: int, height: int, problems: list[str]) -> bool:
         read, write = os.pipe()
         self.process = subprocess.Popen(
-            ["Xvfb", "-displayfd", str(write), "-screen", "0", f"{width}x{height}x24", "-nolisten", "tcp"],
-            pass_fds=(write,), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+            ["Xvfb", f":{number}", "-displayfd", str(write), "-screen", "0", f"{width}x{height}x24",
+             "-nolisten", "tcp", "-noreset"], pass_fds=(write,), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
         os.close(write)
-        number = b""
-        deadline = time.monotonic() + 20
-        while not number.endswith(b"\n"):
-            if time.monotonic() > deadline or self.process.poll() is not None:
-                raise AssertionError(f"Xvfb did not start: {self.process.stderr.read1().decode(errors='replace')}")
-            chunk = os.read(read, 16)
-            if not chunk:
-                break
-            number += chunk
-        os.close(read)
-        self.display = f":{number.decode().strip()}"
+        with os.fdopen(read, "rb") as ready:
+            said = ready.readline()  # written once the server accepts connections; empty if it died
+        if said.strip() == str(number).encode():
+            return True
+        self.process.wait(10)
+        problems.append(self.process.stderr.read().decode(errors="replace").strip()[-300:])
+        return False
+
+    def _answers(self) -> bool:
+        if self.process.poll() is not None:
+            raise AssertionError(f"Xvfb {self.display} exited: {self.process.stderr.read().decode(errors='replace')}")
+        probe = subprocess.run(["xdotool", "getdisplaygeometry"], capture_output=True, timeout=10,
+                               env={**os.environ, "DISPLAY": self.display})
+        return probe.returncode == 0
+
+    def state(self) -> str:
+        if self.process.poll() is not None:
+            return f"exited with {self.process.returncode}: {self.process.stderr.read().decode(errors='replace')}"
+        socket = Path(f"/tmp/.X11-unix/X{self.display[1:]}")
+        return f"running, socket {'present' if socket.exists() else 'MISSING'}, answers: {self._answers()}"
 
     def xdotool(self, *args: str, timeout: float = 20) -> str:
         result = subprocess.run(["xdotool", *map(str, args)], capture_output=True, text=True, timeout=timeout,
@@ -138,7 +164,8 @@ class Explorer:
 
     def _find_window(self):
         if self.process.poll() is not None:
-            raise AssertionError(f"the explorer exited with {self.process.returncode}:\n{self.text_output()}")
+            raise AssertionError(f"the explorer exited with {self.process.returncode}:\n{self.text_output()}"
+                                 f"\n(X server {self.x.display}: {self.x.state()})")
         return self.x.xdotool("search", "--name", "^fractalview").strip()
 
     def text_output(self) -> str:
@@ -165,14 +192,27 @@ class Explorer:
 
     def reveal(self, name: str) -> list[float]:
         """Scroll the panel (mouse wheel over it) until the widget is inside it; its rectangle."""
-        for _ in range(40):
+        for _ in range(12):
             rect = self.widget(name)
             px, py, pw, ph = self.ui()["widgets"]["panel"]
-            if rect[1] >= py + 20 and rect[1] + rect[3] <= py + ph - 4:
+            top, bottom = py + 24, py + ph - 6
+            if rect[1] >= top and rect[1] + rect[3] <= bottom:
                 return rect
+            below = rect[1] + rect[3] > bottom
+            distance = rect[1] + rect[3] - bottom if below else top - rect[1]
             self.move_pointer(px + pw / 2, py + ph / 2)
-            self.x.xdotool("click", 5 if rect[1] + rect[3] > py + ph - 4 else 4)
+            clicks = max(1, min(20, int(distance // 60) + 1))  # a notch scrolls a few lines
+            self.x.xdotool("click", "--repeat", clicks, "--delay", 30, 5 if below else 4)
         raise AssertionError(f"could not scroll panel widget {name} into view")
+
+    def wait(self, condition, timeout: float, what: str):
+        """wait_for, saying on failure what the explorer's panel showed."""
+        try:
+            return wait_for(condition, timeout, what)
+        except AssertionError as exc:
+            ui = self.ui()
+            shown = {k: ui.get(k) for k in ("phase", "message", "problems", "typing", "fields")}
+            raise AssertionError(f"{exc}; the explorer showed {shown}") from None
 
     def frames(self) -> list[dict]:
         return [json.loads(line) for line in self.log_path.read_text().splitlines() if line.strip()]

@@ -24,12 +24,20 @@ def x():
     server.stop()
 
 
+@pytest.fixture(scope="module")
+def snapshot(tmp_path_factory):
+    """The explorer runs from a copy of the checkout taken when the module starts, so that edits other
+    people save into shaders/ meanwhile cannot reach it in the middle of a test (it would hot-reload)."""
+    return copy_of_the_checkout(tmp_path_factory.mktemp("snapshot"))
+
+
 @pytest.fixture
-def explorers(x, tmp_path):
+def explorers(x, tmp_path, snapshot):
     started = []
 
-    def start(scene=MANDELBULB, name="run", **kw):
-        explorer = Explorer(x, tmp_path / f"{name}{len(started)}", scene, **kw)
+    def start(scene=MANDELBULB, name="run", env=None, **kw):
+        env = {"PYTHONPATH": str(snapshot / "src"), **(env or {})}
+        explorer = Explorer(x, tmp_path / f"{name}{len(started)}", scene, env=env, **kw)
         started.append(explorer)
         return explorer
 
@@ -215,14 +223,55 @@ def test_shader_errors_and_bad_scenes_leave_the_view_working(explorers, tmp_path
     broken.write_text('fractal = "mandelbulb"\n[params]\npower = 99\n')
     scene_before = app.ui()["scene"]
     app.click(*centre(app.reveal("header.files")))
-    field = app.reveal("field.open")
-    app.click(*centre(field))
-    app.x.xdotool("type", "--delay", "20", str(broken))
+    type_into(app, "field.open", str(broken))
     app.click(*centre(app.reveal("button.open")))
     problem = wait_for(lambda: [p for p in app.ui()["problems"] if "power" in p], 20, "the load error")
     assert str(broken) in problem[0] and "above the maximum" in problem[0]
     assert app.ui()["scene"] == scene_before
     assert app.close() == 0, app.text_output()
+
+
+def test_save_open_switch_fractal_and_a_large_screenshot(explorers, tmp_path):
+    app = explorers()
+    opened = app.steady_scene()
+
+    # save the scene under a typed name
+    saved = tmp_path / "saved.toml"
+    app.click(*centre(app.reveal("header.files")))
+    type_into(app, "field.save", str(saved))
+    app.click(*centre(app.reveal("button.save")))
+    app.wait(saved.exists, 10, "the scene file")
+    assert fractalview.load_scene(saved).to_dict() == opened
+
+    # switch fractal from the list: the panel is rebuilt from the new fractal's declarations
+    app.click(*centre(app.reveal("fractal")))
+    app.click(*centre(app.widget("fractal.menger")))
+    menger = app.steady_scene(opened, "the fractal to switch")
+    assert menger["fractal"] == "menger" and menger["camera"] == opened["camera"]
+    wait_for(lambda: "params.scale" in app.ui()["widgets"] and "params.power" not in app.ui()["widgets"], 10,
+             "the panel to show the new fractal's parameters")
+
+    # open the saved scene by its path
+    type_into(app, "field.open", str(saved))
+    app.click(*centre(app.reveal("button.open")))
+    assert app.steady_scene(menger, "the saved scene to open") == opened
+
+    # a screenshot twice the window's size, rendered in tiles over frames
+    app.click(*centre(app.reveal("shot.2x")))
+    before = set(app.shots_taken())
+    app.click(*centre(app.reveal("button.screenshot2")))
+    big = wait_for(lambda: sorted(set(app.shots_taken()) - before), 60, "the large screenshot")[0]
+    w, h = app.ui()["window"]
+    assert image(big).shape == (2 * h, 2 * w, 3)
+    assert_shows_its_scene(big)
+    assert app.close() == 0, app.text_output()
+
+
+def type_into(app, field: str, text: str) -> None:
+    app.click(*centre(app.reveal(field)))
+    wait_for(lambda: app.ui()["typing"], 10, f"{field} to take typed input")
+    app.x.xdotool("key", "ctrl+a", "BackSpace")
+    app.x.xdotool("type", "--delay", "15", text)
 
 
 def centre(rect):

@@ -466,7 +466,8 @@ class App:
             return
         data = {"window": list(self.window_size), "widgets": self.panel.rects, "scene": self.scene.to_dict(),
                 "phase": self.scheduler.phase, "problems": self.problems(),
-                "typing": imgui.get_io().want_text_input}
+                "typing": imgui.get_io().want_text_input, "message": self.message,
+                "fields": {"open": self.panel.fields.open_path, "save": self.panel.fields.save_path}}
         if data == self._ui_map_written:
             return
         tmp = path.with_name(path.name + ".tmp")

@@ -121,14 +121,20 @@ class Panel:
         if not self._header("Fractal", "fractal", OPEN):
             return
         fractals = catalog.fractals()
-        names = list(fractals)
         scene = app.scene
-        changed, index = imgui.combo("fractal", names.index(scene.fractal), names)
+        opened = imgui.begin_combo("fractal", scene.fractal)
         self.widgets.record("fractal")
         if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
             imgui.set_tooltip(fractals[scene.fractal].help)
-        if changed and names[index] != scene.fractal:
-            intents.append(("fractal", names[index]))
+        if opened:
+            for name, unit in fractals.items():
+                chosen, _ = imgui.selectable(name, name == scene.fractal)
+                self.widgets.record(f"fractal.{name}")
+                if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
+                    imgui.set_tooltip(unit.help)
+                if chosen and name != scene.fractal:
+                    intents.append(("fractal", name))
+            imgui.end_combo()
         self._params(fractals[scene.fractal].params, scene.params, ("params",), intents)
 
     def _hybrid(self, app, intents) -> None:
@@ -263,10 +269,12 @@ class Panel:
             intents.append(("save", fields.save_path, fields.overwrite))
         _, fields.overwrite = imgui.checkbox("replace an existing file", fields.overwrite)
         imgui.separator_text("Screenshot")
-        labels = [f"{s}x window" if s > 1 else "window size" for s in SCALES]
-        changed, index = imgui.combo("size", SCALES.index(fields.scale), labels)
-        if changed:
-            fields.scale = SCALES[index]
+        imgui.text("size")
+        for scale in SCALES:
+            imgui.same_line()
+            if imgui.radio_button(f"{scale}x##shot", fields.scale == scale):
+                fields.scale = scale
+            self.widgets.record(f"shot.{scale}x")
         w, h = app.framebuffer_size
         imgui.text_colored(DIM, f"{w * fields.scale}x{h * fields.scale}, {app.shot_samples} samples, "
                                 f"into {app.settings.screenshots}/")
