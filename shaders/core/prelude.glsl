@@ -4,5 +4,6 @@
 #include "core/quality.glsl"
 #include "core/safe_math.glsl"
 #include "core/transforms.glsl"
+#include "core/complex.glsl"
 #include "core/colouring.glsl"
 #include "core/orbit.glsl"

@@ -41,7 +41,7 @@ real scene_de(vec3r point, inout Orbit orbit) {{
     return hybrid_distance(r, dr);
 }}
 float scene_bound() {{ return hybrid_bound; }}
-const float SCENE_STEP_FACTOR = min({first}_step_factor, {second}_step_factor);"""
+#define SCENE_STEP_FACTOR (min({first}_step_factor, {second}_step_factor) * hybrid_step_factor)"""
 
 
 class ShaderError(Exception):

@@ -55,6 +55,13 @@ def _triplex_power(z: np.ndarray, r: np.ndarray, n: float) -> np.ndarray:
     return np.stack([rn * np.sin(theta) * np.cos(phi), rn * np.sin(theta) * np.sin(phi), rn * np.cos(theta)], 1)
 
 
+def map(z: np.ndarray, dr: np.ndarray, params: Mapping[str, Any]) -> tuple[np.ndarray, np.ndarray]:
+    """One step without the constant, as mandelbulb_map() in the GLSL: z -> z^n, dr -> n r^(n-1) dr."""
+    n = float(params["power"])
+    r = np.linalg.norm(z, axis=1)
+    return _triplex_power(z, r, n), dr * n * r ** (n - 1.0)
+
+
 def _orbit(points: np.ndarray, params: Mapping[str, Any]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Final radius, running derivative and iterations run, stopping each orbit past the bailout."""
     p = np.asarray(points, np.float64).reshape(-1, 3)
