@@ -6,12 +6,14 @@
 #define real double
 #define vec2r dvec2
 #define vec3r dvec3
+#define vec4r dvec4
 #define mat3r dmat3
 const double REAL_EPSILON = 2.220446049250313e-16LF;
 #else
 #define real float
 #define vec2r vec2
 #define vec3r vec3
+#define vec4r vec4
 #define mat3r mat3
 const float REAL_EPSILON = 1.1920929e-7;
 #endif

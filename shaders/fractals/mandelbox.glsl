@@ -1,4 +1,4 @@
-// @fractal hybrid=true "Mandelbox (Tom Lowe): box fold, sphere fold, z -> s z + c; or its Julia set with a fixed c"
+// @fractal hybrid=true precision=float,double "Mandelbox (Tom Lowe): box fold, sphere fold, z -> s z + c; or its Julia set with a fixed c"
 // DE: the running derivative dr -> |s| k dr + 1 goes through both folds (k is the sphere fold's scale,
 // the box fold is an isometry; no + 1 in the Julia variant, where c does not depend on the point), and
 // the DE is the largest of (r_j - R) / dr_j over the iterations j, R being the bound (the escape
@@ -70,35 +70,35 @@ float mandelbox_bound() {
 
 // One step without the constant: box fold, sphere fold, scale; dr -> |s| k dr. The DE below and
 // hybrids (shaders/core/hybrid.glsl) add c and the derivative's + 1 themselves.
-void mandelbox_map(inout vec3 z, inout float dr) {
-    float mr2 = mandelbox_min_radius * mandelbox_min_radius;
-    float fr2 = mandelbox_fixed_radius * mandelbox_fixed_radius;
+void mandelbox_map(inout vec3r z, inout real dr) {
+    real mr2 = mandelbox_min_radius * mandelbox_min_radius;
+    real fr2 = mandelbox_fixed_radius * mandelbox_fixed_radius;
     z = 2.0 * clamp(z, -mandelbox_fold_limit, mandelbox_fold_limit) - z;
-    float r2 = dot(z, z);
-    float k = r2 < mr2 ? safe_div(fr2, mr2) : (r2 < fr2 ? safe_div(fr2, r2) : 1.0);
+    real r2 = dot(z, z);
+    real k = r2 < mr2 ? safe_div(fr2, mr2) : (r2 < fr2 ? safe_div(fr2, r2) : 1.0);
     z = mandelbox_scale * (z * k);
     dr = dr * k * abs(mandelbox_scale);
 }
 
-float mandelbox_de(vec3 p, inout Orbit orbit) {
+real mandelbox_de(vec3r p, inout Orbit orbit) {
     orbit.degree = abs(mandelbox_scale);
-    vec3 c = mandelbox_julia ? mandelbox_julia_c : p;
-    float dc = mandelbox_julia ? 0.0 : 1.0;
-    float escape = mandelbox_bound();
-    vec3 z = p;
-    float dr = 1.0;
-    float r = length(z);
-    float best = r - escape;
+    vec3r c = mandelbox_julia ? vec3r(mandelbox_julia_c) : p;
+    real dc = mandelbox_julia ? 0.0 : 1.0;
+    real escape = real(mandelbox_bound());
+    vec3r z = p;
+    real dr = 1.0;
+    real r = length(z);
+    real best = r - escape;
     int since = r > escape ? 0 : -1; // iterations since the orbit left the bound, -1 before
     int count = iteration_limit(mandelbox_iterations);
     for (int i = 0; i < count && since < MANDELBOX_EXTRA; i++) {
         mandelbox_map(z, dr);
         z += c;
-        dr = min(dr + dc, SAFE_HUGE);
+        dr = min(dr + dc, real(SAFE_HUGE));
         r = length(z);
         best = max(best, safe_div(r - escape, dr));
         if (since >= 0 || r > escape) since += 1;
-        orbit_step(orbit, z);
+        orbit_step(orbit, vec3(z));
     }
     return best;
 }

@@ -1,4 +1,4 @@
-// @fractal "Quaternion Julia set q -> q^2 + c, a 3D slice (x, y, z, w) of 4D; or the quaternion Mandelbrot set"
+// @fractal precision=float,double "Quaternion Julia set q -> q^2 + c, a 3D slice (x, y, z, w) of 4D; or the quaternion Mandelbrot set"
 // Quaternions are (real, i, j, k) = (x, y, z, w); the slice fixes w = slice_w.
 // DE: 0.5 |q| (log|q| - level) / |q'|, with the quaternion running derivative q' -> 2 q q' (+ 1 in the
 // Mandelbrot variant, where c is the point), q' starting at 1. Without "level" this is the usual
@@ -47,35 +47,35 @@ float quaternion_julia_bound() {
     return sqrt(max(r * r - w * w, 0.0));
 }
 
-vec4 quaternion_julia_mul(vec4 a, vec4 b) {
-    return vec4(a.x * b.x - dot(a.yzw, b.yzw), a.x * b.yzw + b.x * a.yzw + cross(a.yzw, b.yzw));
+vec4r quaternion_julia_mul(vec4r a, vec4r b) {
+    return vec4r(a.x * b.x - dot(a.yzw, b.yzw), a.x * b.yzw + b.x * a.yzw + cross(a.yzw, b.yzw));
 }
 
-vec4 quaternion_julia_square(vec4 q) {
-    return vec4(q.x * q.x - dot(q.yzw, q.yzw), 2.0 * q.x * q.yzw);
+vec4r quaternion_julia_square(vec4r q) {
+    return vec4r(q.x * q.x - dot(q.yzw, q.yzw), 2.0 * q.x * q.yzw);
 }
 
-float quaternion_julia_de(vec3 p, inout Orbit orbit) {
+real quaternion_julia_de(vec3r p, inout Orbit orbit) {
     orbit.degree = 2.0;
     bool mandelbrot = quaternion_julia_mandelbrot;
-    vec4 q = vec4(p, quaternion_julia_slice_w);
-    vec4 c = mandelbrot ? q : vec4(quaternion_julia_c, quaternion_julia_c_w);
-    vec4 dc = mandelbrot ? vec4(1.0, 0.0, 0.0, 0.0) : vec4(0.0);
-    vec4 dq = vec4(1.0, 0.0, 0.0, 0.0);
-    float escape = max(quaternion_julia_bailout, quaternion_julia_radius());
-    float r = length(q);
+    vec4r q = vec4r(p, real(quaternion_julia_slice_w));
+    vec4r c = mandelbrot ? q : vec4r(vec3r(quaternion_julia_c), real(quaternion_julia_c_w));
+    vec4r dc = mandelbrot ? vec4r(1.0, 0.0, 0.0, 0.0) : vec4r(0.0);
+    vec4r dq = vec4r(1.0, 0.0, 0.0, 0.0);
+    real escape = real(max(quaternion_julia_bailout, quaternion_julia_radius()));
+    real r = length(q);
     int count = iteration_limit(quaternion_julia_iterations);
     int m = 0;
     for (; m < count && r <= escape; m++) {
         dq = clamp(2.0 * quaternion_julia_mul(q, dq) + dc,
-                   -QUATERNION_JULIA_MAX_DERIVATIVE, QUATERNION_JULIA_MAX_DERIVATIVE);
+                   -real(QUATERNION_JULIA_MAX_DERIVATIVE), real(QUATERNION_JULIA_MAX_DERIVATIVE));
         q = quaternion_julia_square(q) + c;
         r = length(q);
-        orbit_step(orbit, q.xyz);
-        orbit.radius = r; // orbit_step measures the 3D part only
+        orbit_step(orbit, vec3(q.xyz));
+        orbit.radius = float(r); // orbit_step measures the 3D part only
     }
     // The set is |q_count| <= escape, the potential's level log(escape) / 2^count: measured from the
     // iteration m the orbit stopped at, that level is 2^(m - count) log(escape).
-    float level = exp2(float(m - count)) * safe_log(escape);
+    real level = real(exp2(float(m - count))) * safe_log(escape);
     return safe_div(0.5 * r * (safe_log(r) - level), length(dq));
 }
