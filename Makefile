@@ -25,6 +25,7 @@ reference-images: $(STAMP)
 
 # What accuracy costs: writes docs/effects.md, docs/accuracy.md (+ plots), docs/mesh.md, docs/stability/
 bench: $(STAMP)
+	$(BIN)/fractalview bench scenes
 	$(BIN)/fractalview bench effects
 	$(BIN)/fractalview bench accuracy
 	$(BIN)/fractalview bench mesh
@@ -38,6 +39,7 @@ gallery: $(STAMP)
 	done
 
 bench-full: $(STAMP)
+	$(BIN)/fractalview bench scenes
 	$(BIN)/fractalview bench effects
 	$(BIN)/fractalview bench accuracy --full --size 640x360
 	$(BIN)/fractalview bench mesh --full

@@ -114,13 +114,13 @@ def _print_unit(name: str, help_text: str, params: tuple[Param, ...]) -> None:
 
 def _bench(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(prog="fractalview bench", description="Measure what quality costs.")
-    parser.add_argument("which", choices=["effects", "accuracy", "zoom", "mesh"],
-                        help="effects: each effect alone against the bare scene; accuracy: every quality knob "
+    parser.add_argument("which", choices=["scenes", "effects", "accuracy", "zoom", "mesh"],
+                        help="scenes: every scene's render time; effects: each effect alone against the bare scene; accuracy: every quality knob "
                              "swept against a converged reference; zoom: float against double in a deep zoom; "
                              "mesh: the ray-marched Menger sponge against a triangle mesh of it")
     parser.add_argument("--fractal", action="append", help="only this fractal (repeatable)")
     parser.add_argument("--size", type=_size, default=None, metavar="WxH",
-                        help="default 640x360 (effects), 320x180 (accuracy)")
+                        help="default 1280x720 (scenes), 640x360 (effects, mesh), 320x180 (accuracy)")
     parser.add_argument("--runs", type=int, default=None, help="timed frames per variant, median (default 5, 3)")
     parser.add_argument("--full", action="store_true", help="accuracy: a wider sweep (takes longer)")
     parser.add_argument("--out", type=Path, default=Path("docs"), help="folder for the report (default docs/)")
@@ -128,6 +128,10 @@ def _bench(argv: list[str]) -> int:
     unknown = [f for f in args.fractal or [] if f not in catalog.fractals()]
     if unknown:
         raise SceneError(f"--fractal: unknown fractal {unknown[0]!r} (known: {', '.join(catalog.fractals())})")
+    if args.which == "scenes":
+        from .bench import scenes
+
+        return scenes.run(args.out, *(args.size or (1280, 720)), args.runs or 5)
     if args.which == "mesh":
         from .bench import mesh
 
