@@ -2,6 +2,9 @@
 the window's own pixels (an X screen grab), and the files it writes. Every wait is for an observable
 condition with a timeout, never a bare sleep.
 
+Closing the window and dropping files on it speak the X protocols a window manager and a file manager
+would (WM_DELETE_WINDOW, XDND), through ctypes and libX11.
+
 The explorer is told (environment variables, docs/explorer.md) where to put screenshots, and to keep a
 small JSON map of its panel widgets' rectangles (FRACTALVIEW_UI_MAP), so that a test can put the
 pointer on the power slider without guessing coordinates.
@@ -103,33 +106,33 @@ class XServer:
 
     def close_window(self, window: int) -> None:
         """Ask the window to close as a window manager's close button does: WM_DELETE_WINDOW."""
-        x11 = ctypes.cdll.LoadLibrary("libX11.so.6")
-        x11.XOpenDisplay.restype = ctypes.c_void_p
-        x11.XOpenDisplay.argtypes = [ctypes.c_char_p]
-        x11.XInternAtom.restype = ctypes.c_ulong
-        x11.XInternAtom.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int]
-        x11.XSendEvent.argtypes = [ctypes.c_void_p, ctypes.c_ulong, ctypes.c_int, ctypes.c_long, ctypes.c_void_p]
-        x11.XFlush.argtypes = x11.XCloseDisplay.argtypes = [ctypes.c_void_p]
+        with _Xlib(self.display) as x:
+            x.client_message(window, x.atom("WM_PROTOCOLS"), [x.atom("WM_DELETE_WINDOW")])
 
-        class ClientMessage(ctypes.Structure):
-            _fields_ = [("type", ctypes.c_int), ("serial", ctypes.c_ulong), ("send_event", ctypes.c_int),
-                        ("display", ctypes.c_void_p), ("window", ctypes.c_ulong),
-                        ("message_type", ctypes.c_ulong), ("format", ctypes.c_int), ("data", ctypes.c_long * 5)]
-
-        class Event(ctypes.Union):
-            _fields_ = [("xclient", ClientMessage), ("pad", ctypes.c_long * 24)]
-
-        dpy = x11.XOpenDisplay(self.display.encode())
-        assert dpy, f"cannot open X display {self.display}"
-        event = Event()
-        event.xclient.type = 33  # ClientMessage
-        event.xclient.window = window
-        event.xclient.message_type = x11.XInternAtom(dpy, b"WM_PROTOCOLS", 0)
-        event.xclient.format = 32
-        event.xclient.data[0] = x11.XInternAtom(dpy, b"WM_DELETE_WINDOW", 0)
-        x11.XSendEvent(dpy, window, 0, 0, ctypes.byref(event))
-        x11.XFlush(dpy)
-        x11.XCloseDisplay(dpy)
+    def drop_files(self, window: int, paths: list[Path], timeout: float = 20) -> None:
+        """Drag files from a source window of ours and drop them on `window`, speaking XDND as a file
+        manager does: Enter, Position, Drop, then hand over the text/uri-list when the target asks."""
+        with _Xlib(self.display) as x:
+            source = x.lib.XCreateSimpleWindow(x.dpy, x.lib.XDefaultRootWindow(x.dpy), 0, 0, 1, 1, 0, 0, 0)
+            selection, uri_list = x.atom("XdndSelection"), x.atom("text/uri-list")
+            x.lib.XSetSelectionOwner(x.dpy, selection, source, 0)
+            x.client_message(window, x.atom("XdndEnter"), [source, 5 << 24, uri_list, 0, 0])
+            x.client_message(window, x.atom("XdndPosition"), [source, 0, (100 << 16) | 100, 0, x.atom("XdndActionCopy")])
+            x.client_message(window, x.atom("XdndDrop"), [source, 0, 0, 0, 0])
+            data = "".join(f"file://{Path(p).resolve()}\r\n" for p in paths).encode()
+            request = x.wait_event(30, timeout)  # SelectionRequest: the target asks for the data
+            assert request is not None, "the window never asked for the dropped data"
+            r = request.xselectionrequest
+            x.lib.XChangeProperty(x.dpy, r.requestor, r.property, r.target, 8, 0, data, len(data))
+            reply = _XEvent()
+            reply.xselection.type = 31  # SelectionNotify
+            reply.xselection.requestor, reply.xselection.selection = r.requestor, r.selection
+            reply.xselection.target, reply.xselection.property, reply.xselection.time = r.target, r.property, r.time
+            x.lib.XSendEvent(x.dpy, r.requestor, 0, 0, ctypes.byref(reply))
+            x.lib.XFlush(x.dpy)
+            finished = x.wait_event(33, timeout)  # XdndFinished
+            assert finished is not None, "the window never finished the drop"
+            x.lib.XDestroyWindow(x.dpy, source)
 
     def stop(self) -> None:
         if self.process.poll() is None:
@@ -138,6 +141,81 @@ class XServer:
                 self.process.wait(10)
             except subprocess.TimeoutExpired:
                 self.process.kill()
+
+
+class _ClientMessage(ctypes.Structure):
+    _fields_ = [("type", ctypes.c_int), ("serial", ctypes.c_ulong), ("send_event", ctypes.c_int),
+                ("display", ctypes.c_void_p), ("window", ctypes.c_ulong), ("message_type", ctypes.c_ulong),
+                ("format", ctypes.c_int), ("data", ctypes.c_long * 5)]
+
+
+class _SelectionRequest(ctypes.Structure):
+    _fields_ = [("type", ctypes.c_int), ("serial", ctypes.c_ulong), ("send_event", ctypes.c_int),
+                ("display", ctypes.c_void_p), ("owner", ctypes.c_ulong), ("requestor", ctypes.c_ulong),
+                ("selection", ctypes.c_ulong), ("target", ctypes.c_ulong), ("property", ctypes.c_ulong),
+                ("time", ctypes.c_ulong)]
+
+
+class _Selection(ctypes.Structure):
+    _fields_ = [("type", ctypes.c_int), ("serial", ctypes.c_ulong), ("send_event", ctypes.c_int),
+                ("display", ctypes.c_void_p), ("requestor", ctypes.c_ulong), ("selection", ctypes.c_ulong),
+                ("target", ctypes.c_ulong), ("property", ctypes.c_ulong), ("time", ctypes.c_ulong)]
+
+
+class _XEvent(ctypes.Union):
+    _fields_ = [("type", ctypes.c_int), ("xclient", _ClientMessage), ("xselectionrequest", _SelectionRequest),
+                ("xselection", _Selection), ("pad", ctypes.c_long * 24)]
+
+
+class _Xlib:
+    """Just enough of libX11 through ctypes for a window manager's close and a file manager's drop."""
+
+    def __init__(self, display: str):
+        lib = self.lib = ctypes.cdll.LoadLibrary("libX11.so.6")
+        vp, ul = ctypes.c_void_p, ctypes.c_ulong
+        lib.XOpenDisplay.restype, lib.XOpenDisplay.argtypes = vp, [ctypes.c_char_p]
+        lib.XInternAtom.restype, lib.XInternAtom.argtypes = ul, [vp, ctypes.c_char_p, ctypes.c_int]
+        lib.XSendEvent.argtypes = [vp, ul, ctypes.c_int, ctypes.c_long, vp]
+        lib.XDefaultRootWindow.restype, lib.XDefaultRootWindow.argtypes = ul, [vp]
+        lib.XCreateSimpleWindow.restype = ul
+        lib.XCreateSimpleWindow.argtypes = [vp, ul, ctypes.c_int, ctypes.c_int, ctypes.c_uint, ctypes.c_uint,
+                                            ctypes.c_uint, ul, ul]
+        lib.XSetSelectionOwner.argtypes = [vp, ul, ul, ul]
+        lib.XChangeProperty.argtypes = [vp, ul, ul, ul, ctypes.c_int, ctypes.c_int, ctypes.c_char_p, ctypes.c_int]
+        lib.XPending.argtypes = lib.XFlush.argtypes = lib.XCloseDisplay.argtypes = [vp]
+        lib.XNextEvent.argtypes = [vp, vp]
+        lib.XDestroyWindow.argtypes = [vp, ul]
+        self.dpy = lib.XOpenDisplay(display.encode())
+        assert self.dpy, f"cannot open X display {display}"
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.lib.XCloseDisplay(self.dpy)
+
+    def atom(self, name: str) -> int:
+        return self.lib.XInternAtom(self.dpy, name.encode(), 0)
+
+    def client_message(self, window: int, message_type: int, data: list[int]) -> None:
+        event = _XEvent()
+        event.xclient.type = 33  # ClientMessage
+        event.xclient.window, event.xclient.message_type, event.xclient.format = window, message_type, 32
+        for i, value in enumerate(data):
+            event.xclient.data[i] = value
+        self.lib.XSendEvent(self.dpy, window, 0, 0, ctypes.byref(event))
+        self.lib.XFlush(self.dpy)
+
+    def wait_event(self, event_type: int, timeout: float) -> _XEvent | None:
+        deadline = time.monotonic() + timeout
+        event = _XEvent()
+        while time.monotonic() < deadline:
+            while self.lib.XPending(self.dpy):
+                self.lib.XNextEvent(self.dpy, ctypes.byref(event))
+                if event.type == event_type:
+                    return event
+            time.sleep(0.02)
+        return None
 
 
 class Explorer:

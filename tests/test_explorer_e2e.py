@@ -218,7 +218,8 @@ def test_shader_errors_and_bad_scenes_leave_the_view_working(explorers, tmp_path
     lighting.write_text(good)
     wait_for(lambda: not app.ui()["problems"], 30, "the fixed shader to clear the problem")
 
-    # a scene that does not load: the current one stays, and the panel says why
+    # a scene that does not load (typed into the open field, or dropped): the current one stays, and
+    # the panel says why
     broken = tmp_path / "broken.toml"
     broken.write_text('fractal = "mandelbulb"\n[params]\npower = 99\n')
     scene_before = app.ui()["scene"]
@@ -227,6 +228,11 @@ def test_shader_errors_and_bad_scenes_leave_the_view_working(explorers, tmp_path
     app.click(*centre(app.reveal("button.open")))
     problem = wait_for(lambda: [p for p in app.ui()["problems"] if "power" in p], 20, "the load error")
     assert str(broken) in problem[0] and "above the maximum" in problem[0]
+    assert app.ui()["scene"] == scene_before
+    not_a_scene = tmp_path / "notes.png"
+    not_a_scene.write_bytes(b"\x89PNG\r\n\x1a\n not really")
+    app.x.drop_files(app.window, [not_a_scene])
+    wait_for(lambda: [p for p in app.ui()["problems"] if "notes.png" in p], 20, "the dropped file's problem")
     assert app.ui()["scene"] == scene_before
     assert app.close() == 0, app.text_output()
 
@@ -251,10 +257,9 @@ def test_save_open_switch_fractal_and_a_large_screenshot(explorers, tmp_path):
     wait_for(lambda: "params.scale" in app.ui()["widgets"] and "params.power" not in app.ui()["widgets"], 10,
              "the panel to show the new fractal's parameters")
 
-    # open the saved scene by its path
-    type_into(app, "field.open", str(saved))
-    app.click(*centre(app.reveal("button.open")))
-    assert app.steady_scene(menger, "the saved scene to open") == opened
+    # open the saved scene by dropping it on the window
+    app.x.drop_files(app.window, [saved])
+    assert app.steady_scene(menger, "the dropped scene to open") == opened
 
     # a screenshot twice the window's size, rendered in tiles over frames
     app.click(*centre(app.reveal("shot.2x")))
