@@ -53,3 +53,14 @@ def test_draft_is_cheaper_and_final_is_closer(renderer):
     draft, preview, final = (renderer.render(with_preset(scene, p), W, H) for p in ("draft", "preview", "final"))
     assert draft.de_evals.mean() < preview.de_evals.mean()
     assert_finite_frame(final)
+
+
+@pytest.mark.parametrize("omega", [1.0, 1.2, 1.6, 1.9])
+def test_relaxed_steps_never_stop_inside_a_plane(renderer, omega):
+    # Straight onto the face z = 1: a relaxed step lands inside by (omega - 1) d, where the spheres touch
+    # exactly; the marcher must step back, not report a hit behind the face.
+    scene = scene_of("menger").edited("params", "iterations", 1).edited("quality", "relaxation", omega)
+    scene = scene.with_camera(position=(0.8, 0.8, 3.0), target=(0.8, 0.8, 0.0), fov=2.0)
+    depth = renderer.render(scene, 9, 9).depth[4, 4]
+    footprint = 2 * np.tan(np.radians(1.0)) / 9 * 2.0
+    assert 2.0 - footprint <= depth <= 2.0 + 1e-4

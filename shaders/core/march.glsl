@@ -42,7 +42,9 @@ Hit march(vec3r ro, vec3 rd) {
         vec3r p = origin + vec3r(rd) * t;
         d = de_with_orbit(p, orbit);
         h.steps += 1;
-        bool overshot = omega > 1.0 && abs(d) + previous_d < step_length;
+        // Overshot: the new unbounding sphere does not reach the last one, or the step landed inside
+        // (for a plane the spheres touch exactly, so only the sign tells).
+        bool overshot = omega > 1.0 && (d < 0.0 || abs(d) + previous_d < step_length);
         if (overshot) {
             step_length -= omega * step_length;  // back into the last safe sphere
             omega = 1.0;
