@@ -295,7 +295,7 @@ class Explorer:
     def frames(self) -> list[dict]:
         return [json.loads(line) for line in self.log_path.read_text().splitlines() if line.strip()]
 
-    def steady_scene(self, unlike: dict | None = None, what: str = "the scene to change", timeout: float = 20):
+    def steady_scene(self, unlike: dict | None = None, what: str = "the scene to change", timeout: float = 60):
         """The explorer's scene once it differs from `unlike` (if given) and has stopped changing: the
         view is no longer moving and two looks a few frames apart agree."""
         if unlike is not None:

@@ -90,7 +90,7 @@ def test_fly_in_change_power_toggle_shadows_and_screenshot(explorers):
     x0, y0, sw, sh = app.widget("params.power")
     power = opened.params["power"]
     app.drag((x0 + sw * 0.35, y0 + sh / 2), (x0 + sw * 0.8, y0 + sh / 2))
-    wait_for(lambda: app.ui()["scene"]["params"]["power"] != power, 10, "the power to change")
+    wait_for(lambda: app.ui()["scene"]["params"]["power"] != power, 30, "the power to change")
     powered_png = app.screenshot()
     powered = fractalview.load_scene(powered_png)
     lo, hi = 2.0, 16.0  # the declared range of power
@@ -101,7 +101,7 @@ def test_fly_in_change_power_toggle_shadows_and_screenshot(explorers):
     # toggle soft shadows off with its checkbox
     x0, y0, cw, ch = app.reveal("effect.soft_shadows")
     app.click(x0 + ch / 2, y0 + ch / 2)
-    wait_for(lambda: "soft_shadows" not in app.ui()["scene"]["effects"], 10, "soft shadows to go off")
+    wait_for(lambda: "soft_shadows" not in app.ui()["scene"]["effects"], 30, "soft shadows to go off")
     unshadowed_png = app.screenshot("F12")
     unshadowed = fractalview.load_scene(unshadowed_png)
     assert "soft_shadows" not in unshadowed.effects and unshadowed.params == powered.params
@@ -114,7 +114,7 @@ def test_fly_in_change_power_toggle_shadows_and_screenshot(explorers):
     # undo brings the shadows back
     wait_for(lambda: app.ui()["phase"] == "converged", 60, "the view to converge")
     app.key("ctrl+z")
-    wait_for(lambda: "soft_shadows" in app.ui()["scene"]["effects"], 10, "undo to restore soft shadows")
+    wait_for(lambda: "soft_shadows" in app.ui()["scene"]["effects"], 30, "undo to restore soft shadows")
 
     assert app.close() == 0, app.text_output()
 
@@ -138,7 +138,7 @@ def test_look_orbit_resize_and_reopen_a_screenshot(explorers):
     looked = app.ui()["scene"]
     app.key("b")  # bookmark this view
     marks = app.folder / "bookmarks.toml"
-    wait_for(lambda: marks.exists() and "view 1" in marks.read_text(), 10, "the bookmark to be saved")
+    wait_for(lambda: marks.exists() and "view 1" in marks.read_text(), 30, "the bookmark to be saved")
     app.key("o")
     picked = app.steady_scene(looked, "orbit mode to pick the surface point ahead as its target")
     before = picked["camera"]
@@ -157,7 +157,7 @@ def test_look_orbit_resize_and_reopen_a_screenshot(explorers):
     app.x.xdotool("keydown", "ctrl")
     app.x.xdotool("click", 1)
     app.x.xdotool("keyup", "ctrl")
-    wait_for(lambda: app.ui()["typing"], 10, "the slider to take typed input")
+    wait_for(lambda: app.ui()["typing"], 30, "the slider to take typed input")
     app.x.xdotool("key", "ctrl+a", "BackSpace")
     app.x.xdotool("type", "--delay", "30", "6.5")
     app.key("Return")
@@ -173,7 +173,7 @@ def test_look_orbit_resize_and_reopen_a_screenshot(explorers):
 
     # resizing the window: the screenshot follows the window's size
     app.x.xdotool("windowsize", app.window, 500, 320)
-    wait_for(lambda: app.ui()["window"] == [500, 320], 10, "the window to take its new size")
+    wait_for(lambda: app.ui()["window"] == [500, 320], 30, "the window to take its new size")
     shot = app.screenshot()
     assert image(shot).shape == (320, 500, 3)
     assert app.close() == 0, app.text_output()
@@ -246,7 +246,7 @@ def test_save_open_switch_fractal_and_a_large_screenshot(explorers, tmp_path):
     app.click(*centre(app.reveal("header.files")))
     type_into(app, "field.save", str(saved))
     app.click(*centre(app.reveal("button.save")))
-    app.wait(saved.exists, 10, "the scene file")
+    app.wait(saved.exists, 30, "the scene file")
     assert fractalview.load_scene(saved).to_dict() == opened
 
     # switch fractal from the list: the panel is rebuilt from the new fractal's declarations
@@ -254,7 +254,7 @@ def test_save_open_switch_fractal_and_a_large_screenshot(explorers, tmp_path):
     app.click(*centre(app.widget("fractal.menger")))
     menger = app.steady_scene(opened, "the fractal to switch")
     assert menger["fractal"] == "menger" and menger["camera"] == opened["camera"]
-    wait_for(lambda: "params.scale" in app.ui()["widgets"] and "params.power" not in app.ui()["widgets"], 10,
+    wait_for(lambda: "params.scale" in app.ui()["widgets"] and "params.power" not in app.ui()["widgets"], 30,
              "the panel to show the new fractal's parameters")
 
     # open the saved scene by dropping it on the window
@@ -273,10 +273,14 @@ def test_save_open_switch_fractal_and_a_large_screenshot(explorers, tmp_path):
 
 
 def type_into(app, field: str, text: str) -> None:
+    """Click a text field, replace its text by typing; wait until the panel holds all of it (imgui takes
+    typed characters a frame or two apiece, and a frame can be slow)."""
     app.click(*centre(app.reveal(field)))
-    wait_for(lambda: app.ui()["typing"], 10, f"{field} to take typed input")
+    wait_for(lambda: app.ui()["typing"], 30, f"{field} to take typed input")
     app.x.xdotool("key", "ctrl+a", "BackSpace")
     app.x.xdotool("type", "--delay", "15", text)
+    name = field.split(".", 1)[1]
+    app.wait(lambda: app.ui()["fields"][name] == text, 90, f"{field} to hold the typed text")
 
 
 def centre(rect):

@@ -15,7 +15,7 @@ import fractalview
 from fractalview import catalog
 from fractalview.explorer import bookmarks as bookmarks_module
 from fractalview.explorer import hot_reload, screenshots, settings
-from fractalview.explorer.camera_controller import FLY, MIN_DISTANCE, ORBIT, CameraController, Movement, basis
+from fractalview.explorer.camera_controller import MIN_DISTANCE, ORBIT, CameraController, Movement, basis
 from fractalview.explorer.effect_costs import WITH, EffectCosts
 from fractalview.explorer.progressive import CONVERGED, MOVING, REFINING, Scheduler, plan_tiles
 from fractalview.explorer.undo import UndoStack

@@ -1,6 +1,7 @@
 """The interactive explorer: `fractalview [SCENE]` opens a window with the fractal and a panel over it.
 
     app.py                the window and the main loop
+    actions.py            shortcuts, panel intents, camera moves, open / save / screenshot / reload
     input.py              keys and mouse from GLFW, shared with imgui
     camera_controller.py  fly and orbit maths (no GL)
     surface.py            distance to the surface from the float64 reference DE
