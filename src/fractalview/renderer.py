@@ -71,10 +71,11 @@ class Renderer:
         return self._targets[key]
 
     def draw(self, scene: Scene, width: int, height: int, region: tuple[int, int, int, int],
-             target: moderngl.Framebuffer, jitter: tuple[float, float] = (0.0, 0.0)) -> None:
+             target: moderngl.Framebuffer, jitter: tuple[float, float] = (0.0, 0.0),
+             entry: str = "core/main.glsl") -> None:
         """Draw region (x, y, w, h) of the whole width x height image, y counted from the top,
         into the lower-left corner of `target`."""
-        program, vao = self.program(scene)
+        program, vao = self.program(scene, entry)
         self.set_uniforms(program, scene, width, height)
         x, y, w, h = region
         program["u_tile_origin"].value = (float(x), float(height - y - h))

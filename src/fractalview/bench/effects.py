@@ -38,6 +38,11 @@ def measure(renderer: Renderer, fractals: list[str], width: int, height: int, ru
     for fractal in fractals:
         scene = load_scene(scenes_dir() / f"{fractal}.toml")
         bare_time = None
+        baseline = frame_seconds(renderer, bare(scene), width, height, runs, entry="core/bare_main.glsl")
+        rows.append({"fractal": fractal, "variant": "bare marcher (hand-written main, no hooks)",
+                     "ms": round(baseline * 1000, 1), "ratio_to_bare": None, "de_evals_per_pixel": None,
+                     **{f"{stage}_evals": None for stage in ("march", "normal", "shadows", "occlusion")},
+                     "shader_bytes": len(fragment_source(bare(scene), "core/bare_main.glsl").text.encode())})
         for label, variant in variants(scene):
             seconds = frame_seconds(renderer, variant, width, height, runs)
             frame = renderer.render(variant, width, height)
@@ -51,6 +56,8 @@ def measure(renderer: Renderer, fractals: list[str], width: int, height: int, ru
                 "shader_bytes": len(fragment_source(variant).text.encode()),
             })
             print(f"  {fractal:<12} {label:<22} {seconds * 1000:8.1f} ms")
+        first = rows[-len(variants(scene)) - 1]
+        first["ratio_to_bare"] = round(first["ms"] / (bare_time * 1000), 3)
     return rows
 
 
@@ -64,8 +71,9 @@ def write(rows: list[dict], folder: Path, header: str) -> None:
     lines = [header, "", "| fractal | variant | ms per frame | x bare | DE evals / pixel "
              "(march + normal + shadows + occlusion) | shader bytes |", "|---|---|---:|---:|---:|---:|"]
     lines += [f"| {r['fractal']} | {r['variant']} | {r['ms']} | {r['ratio_to_bare']} | "
-              f"{r['de_evals_per_pixel']} ({r['march_evals']} + {r['normal_evals']} + {r['shadows_evals']} + "
-              f"{r['occlusion_evals']}) | {r['shader_bytes']} |" for r in rows]
+              + (f"{r['de_evals_per_pixel']} ({r['march_evals']} + {r['normal_evals']} + {r['shadows_evals']} + "
+                 f"{r['occlusion_evals']})" if r["de_evals_per_pixel"] is not None else "-")
+              + f" | {r['shader_bytes']} |" for r in rows]
     (folder / "effects.md").write_text("\n".join(lines) + "\n")
 
 
@@ -77,7 +85,10 @@ def run(fractals: list[str] | None, width: int, height: int, runs: int, folder: 
     header = (f"# What each effect costs\n\nEach row is the fractal's scene with only that effect on (or as "
               f"saved), rendered at {width}x{height}: median of {runs} frames after a warm-up, perf_counter "
               f"around the draws plus ctx.finish(). 'x bare' is the ratio to the bare scene measured in the "
-              f"same run. Machine: {machine_description(renderer)}.\n\nRerun: `fractalview bench effects`.")
+              f"same run. The first row of each fractal is shaders/core/bare_main.glsl, a main() written by "
+              f"hand with no effect hooks: the bare scene (no effects listed) should cost the same, within "
+              f"noise, since effects that are not listed are not in its program at all. "
+              f"Machine: {machine_description(renderer)}.\n\nRerun: `fractalview bench effects`.")
     write(rows, folder, header)
     print(f"wrote {folder / 'effects.md'} and {folder / 'effects.csv'}")
     return 0

@@ -11,20 +11,22 @@ from ..renderer import DEFAULT_TILE, Renderer, _tiles
 from ..scene import Scene
 
 
-def draw_frame(renderer: Renderer, scene: Scene, width: int, height: int, tile: int = DEFAULT_TILE) -> None:
+def draw_frame(renderer: Renderer, scene: Scene, width: int, height: int, tile: int = DEFAULT_TILE,
+               entry: str = "core/main.glsl") -> None:
     """Every tile of one frame, no read-back (that is I/O, not rendering)."""
     target = renderer.target(min(tile, width), min(tile, height))
     for region in _tiles(width, height, tile):
-        renderer.draw(scene, width, height, region, target)
+        renderer.draw(scene, width, height, region, target, entry=entry)
     renderer.ctx.finish()
 
 
-def frame_seconds(renderer: Renderer, scene: Scene, width: int, height: int, runs: int = 5) -> float:
-    draw_frame(renderer, scene, width, height)  # warm-up: compile, JIT, allocate
+def frame_seconds(renderer: Renderer, scene: Scene, width: int, height: int, runs: int = 5,
+                  entry: str = "core/main.glsl") -> float:
+    draw_frame(renderer, scene, width, height, entry=entry)  # warm-up: compile, JIT, allocate
     times = []
     for _ in range(runs):
         start = time.perf_counter()
-        draw_frame(renderer, scene, width, height)
+        draw_frame(renderer, scene, width, height, entry=entry)
         times.append(time.perf_counter() - start)
     return statistics.median(times)
 
