@@ -10,6 +10,8 @@ from typing import Any, Mapping
 
 import numpy as np
 
+from .transforms import rotation_xyz
+
 
 FOLDS = ("tetrahedral", "octahedral", "icosahedral")
 
@@ -32,15 +34,6 @@ LOWER_BOUND = {"violation_share": 0.002}
 
 def bound(params: Mapping[str, Any]) -> float:
     return 1.01 * max(float(np.linalg.norm(params["offset"])), float(params["radius"]))
-
-
-def rotation_xyz(degrees) -> np.ndarray:
-    """The same matrix as rotation_xyz() in shaders/core/transforms.glsl (column vectors, Rz Ry Rx)."""
-    ax, ay, az = np.radians(degrees)
-    rx = np.array([[1, 0, 0], [0, np.cos(ax), -np.sin(ax)], [0, np.sin(ax), np.cos(ax)]])
-    ry = np.array([[np.cos(ay), 0, np.sin(ay)], [0, 1, 0], [-np.sin(ay), 0, np.cos(ay)]])
-    rz = np.array([[np.cos(az), -np.sin(az), 0], [np.sin(az), np.cos(az), 0], [0, 0, 1]])
-    return rz @ ry @ rx
 
 
 def fold(p: np.ndarray, k: int) -> np.ndarray:

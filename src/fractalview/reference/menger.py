@@ -6,6 +6,8 @@ from typing import Any, Mapping
 
 import numpy as np
 
+from .transforms import rotation_xyz
+
 
 # Agreement of the float32 shader with this reference: folds and a box are well conditioned, so the
 # shader agrees to float32 rounding (measured: worst relative error 5e-3 at a DE of 1e-5, worst
@@ -18,15 +20,6 @@ LOWER_BOUND = {"violation_share": 0.0}
 
 def bound(params: Mapping[str, Any]) -> float:
     return 1.7321 * max(1.0, *params["offset"])
-
-
-def rotation_xyz(degrees) -> np.ndarray:
-    """The same matrix as rotation_xyz() in shaders/core/transforms.glsl (column vectors, Rz Ry Rx)."""
-    ax, ay, az = np.radians(degrees)
-    rx = np.array([[1, 0, 0], [0, np.cos(ax), -np.sin(ax)], [0, np.sin(ax), np.cos(ax)]])
-    ry = np.array([[np.cos(ay), 0, np.sin(ay)], [0, 1, 0], [-np.sin(ay), 0, np.cos(ay)]])
-    rz = np.array([[np.cos(az), -np.sin(az), 0], [np.sin(az), np.cos(az), 0], [0, 0, 1]])
-    return rz @ ry @ rx
 
 
 def _folded(points: np.ndarray, params: Mapping[str, Any]) -> tuple[np.ndarray, float]:

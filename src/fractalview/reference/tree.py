@@ -12,6 +12,8 @@ from typing import Any, Mapping
 
 import numpy as np
 
+from .transforms import rotation_xyz
+
 
 # Agreement of the float32 shader with this reference: moves, folds, two rotations and a capsule are well
 # conditioned. Measured at 4000 uniform outside points of the scene: median relative error 6e-8, 90th
@@ -32,15 +34,6 @@ LOWER_BOUND = {"violation_share": 0.0}
 
 def bound(params: Mapping[str, Any]) -> float:
     return 1.01 * (1.0 / (1.0 - float(params["length_ratio"])) + float(params["thickness"]))
-
-
-def rotation_xyz(degrees) -> np.ndarray:
-    """The same matrix as rotation_xyz() in shaders/core/transforms.glsl (column vectors, Rz Ry Rx)."""
-    ax, ay, az = np.radians(degrees)
-    rx = np.array([[1, 0, 0], [0, np.cos(ax), -np.sin(ax)], [0, np.sin(ax), np.cos(ax)]])
-    ry = np.array([[np.cos(ay), 0, np.sin(ay)], [0, 1, 0], [-np.sin(ay), 0, np.cos(ay)]])
-    rz = np.array([[np.cos(az), -np.sin(az), 0], [np.sin(az), np.cos(az), 0], [0, 0, 1]])
-    return rz @ ry @ rx
 
 
 def _branch(z: np.ndarray, radius: float) -> np.ndarray:
