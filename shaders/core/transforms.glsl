@@ -11,28 +11,15 @@ mat3 rotation_xyz(vec3 degrees) {
 }
 
 // Sort the components of p into descending order (folds across the planes x=y, x=z, y=z).
-void pSortDescending(inout vec3 p) {
+// In real types: double-capable DEs use these in double, the others in float.
+void pSortDescending(inout vec3r p) {
     if (p.x < p.y) p.xy = p.yx;
     if (p.x < p.z) p.xz = p.zx;
     if (p.y < p.z) p.yz = p.zy;
 }
 
 // Exact distance to an axis-aligned box of half-size b centred at the origin.
-float fBox(vec3 p, vec3 b) {
-    vec3 q = abs(p) - b;
+real fBox(vec3r p, vec3r b) {
+    vec3r q = abs(p) - b;
     return length(max(q, 0.0)) + min(max(q.x, max(q.y, q.z)), 0.0);
 }
-
-#ifdef QUALITY_PRECISION_DOUBLE
-// The same in double, for double-capable DEs.
-void pSortDescending(inout dvec3 p) {
-    if (p.x < p.y) p.xy = p.yx;
-    if (p.x < p.z) p.xz = p.zx;
-    if (p.y < p.z) p.yz = p.zy;
-}
-
-double fBox(dvec3 p, dvec3 b) {
-    dvec3 q = abs(p) - b;
-    return length(max(q, 0.0)) + min(max(q.x, max(q.y, q.z)), 0.0);
-}
-#endif
