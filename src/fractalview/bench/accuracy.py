@@ -35,6 +35,11 @@ SWEEPS: dict[str, list[Any]] = {
     "bounding": ["sphere", "none"],
     "aa": [1, 2, 4, 8],
 }
+MARCHING = {
+    "plain": {"bounding": "none", "relaxation": 1.0},
+    "+bound": {"bounding": "sphere", "relaxation": 1.0},
+    "+bound+relaxed": {"bounding": "sphere", "relaxation": 1.2},
+}
 FULL_EXTRA: dict[str, list[Any]] = {
     "epsilon": [0.125, 8.0], "max_steps": [16, 1024], "relaxation": [1.8],
     "shadow_steps": [8, 256], "aa": [16], "max_distance": [2.0, 4.0, 8.0, 100.0],
@@ -68,6 +73,8 @@ def variants(scene: Scene, full: bool) -> list[tuple[str, Any, Scene]]:
         out += [(knob, v, with_quality(scene, **{knob: v})) for v in values]
     for knob in FULL_EXTRA.keys() - SWEEPS.keys() if full else ():
         out += [(knob, v, with_quality(scene, **{knob: v})) for v in FULL_EXTRA[knob]]
+    # The marching improvements against plain sphere tracing, cumulatively.
+    out += [("marching", label, with_quality(scene, **values)) for label, values in MARCHING.items()]
     for effect in scene.effects:  # integer effect knobs, e.g. AO samples
         for param in catalog.effects()[effect].params:
             if param.type == "int" and param.max is not None:
@@ -100,6 +107,8 @@ def measure(renderer: Renderer, fractal: str, width: int, height: int, runs: int
 def _is_default(scene: Scene, knob: str, value: Any) -> bool:
     if knob == "preset":
         return value == "preview"
+    if knob == "marching":
+        return all(scene.quality[k] == v for k, v in MARCHING[value].items())
     if "." in knob:
         effect, key = knob.split(".")
         return scene.effects[effect][key] == value
@@ -150,7 +159,17 @@ def plot(rows: list[dict], fractal: str, path: Path) -> None:
 
 
 def report(rows: list[dict], header: str) -> str:
-    lines = [header, ""]
+    lines = [header, "", "## Marching improvements", "",
+             "DE evaluations per pixel (all stages) and colour error, plain sphere tracing against the bounding "
+             "sphere and then over-relaxation (omega 1.2), each fractal's scene:", "",
+             "| fractal | plain: evals/px | +bound | +bound+relaxed | plain: MAE | +bound | +bound+relaxed |",
+             "|---|---:|---:|---:|---:|---:|---:|"]
+    for fractal in dict.fromkeys(r["fractal"] for r in rows):
+        m = {r["value"]: r for r in rows if r["fractal"] == fractal and r["knob"] == "marching"}
+        if len(m) == len(MARCHING):
+            lines.append(f"| {fractal} | " + " | ".join(str(m[k]["de_evals_per_pixel"]) for k in MARCHING) + " | "
+                         + " | ".join(f"{m[k]['colour_mae']:.4f}" for k in MARCHING) + " |")
+    lines.append("")
     for fractal in dict.fromkeys(r["fractal"] for r in rows):
         mine = [r for r in rows if r["fractal"] == fractal]
         lines += [f"## {fractal}", "", f"![{fractal}](accuracy/{fractal}.png)", "",
