@@ -314,21 +314,25 @@ def test_effect_costs_time_each_effect_against_the_scene_without_it():
     scene = scene_of("mandelbulb")
     assert set(scene.effects) == {"ao", "soft_shadows"}
     costs = EffectCosts(repeats=3, warmups=1)
-    extra = {"ao": 0.002, "soft_shadows": 0.005}  # what each effect costs at the measuring size
-    taken = 0
-    while (m := costs.next(scene, (1280, 720), 1280 * 720 // 4)) is not None:
-        seconds = 0.010 + sum(t for name, t in extra.items() if name in m.scene.effects)
+    per_pixel = {"ao": 2e-8, "soft_shadows": 5e-8}  # what each effect costs per pixel
+    drawn = {}
+    while (m := costs.next(scene, (1280, 720), 1280 * 720 // 4, 128)) is not None:
+        x, y, w, h = m.region
+        assert 0 <= x and x + w <= 1280 and 0 <= y and y + h <= 720
+        seconds = m.pixels * (1e-7 + sum(c for name, c in per_pixel.items() if name in m.scene.effects))
         costs.record(m, seconds + (1.0 if m.warmup else 0.0))  # warm-ups pay the JIT: ignored
-        taken += 1
-    assert taken == 3 * 4 and costs.measure_size == (640, 360)
-    assert costs.costs_ms == pytest.approx({"ao": 4 * 2.0, "soft_shadows": 4 * 5.0})
-    assert costs.next(scene, (1280, 720), 1) is None  # measured: nothing more until the scene changes
-    assert costs.next(scene.with_effect("fog", True), (1280, 720), 1000).variant == WITH
+        drawn.setdefault((m.variant, m.round), []).append(m.region)
+    assert len({tuple(regions) for regions in drawn.values()}) == 1  # every variant: the same tiles
+    assert set(drawn) == {(v, r) for v in (WITH, "ao", "soft_shadows") for r in range(4)}
+    assert 0.2 < costs.measured_pixels / (1280 * 720) < 0.35  # about the pixels asked for, not all
+    assert costs.costs_ms == pytest.approx({"ao": 1280 * 720 * 2e-5, "soft_shadows": 1280 * 720 * 5e-5})
+    assert costs.next(scene, (1280, 720), 1, 128) is None  # measured: nothing more until the scene changes
+    assert costs.next(scene.with_effect("fog", True), (1280, 720), 1000, 128).variant == WITH
 
 
 def test_no_effects_nothing_to_measure():
     scene = scene_of("mandelbulb").with_effect("ao", False).with_effect("soft_shadows", False)
-    assert EffectCosts().next(scene, (100, 100), 1000) is None
+    assert EffectCosts().next(scene, (100, 100), 1000, 32) is None
 
 
 # --- screenshots ----------------------------------------------------------------------------------------

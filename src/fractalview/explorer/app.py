@@ -217,7 +217,7 @@ class App(Actions):
                 spent += took
                 jobs += 1
             if self.screenshot is None and not self.scheduler.busy:
-                spent += self._measure_effects(size)
+                spent += self._measure_effects(size, spent)
         except (KeyError, moderngl.Error) as exc:  # declarations and scene out of step after a reload
             self.reload_problem = f"cannot draw: {exc}"
         return spent, jobs
@@ -235,25 +235,28 @@ class App(Actions):
             self._write_screenshot(job.colour(), job.scene)
         return used
 
-    def _measure_effects(self, size: tuple[int, int]) -> float:
+    def _measure_effects(self, size: tuple[int, int], spent: float) -> float:
+        """Time effect-cost tiles with what this frame's budget has left (at least one draw)."""
         if self.problems():  # a broken shader (or scene) would be timed as nothing
             return 0.0
-        pixels = int(0.5 * self.scheduler.budget_s / max(self.scheduler.cost.per_pixel, 1e-12))
-        measurement = self.effect_costs.next(self.scene, size, pixels)
-        if measurement is None:
-            return 0.0
-        try:
-            pair = self.renderer.program(measurement.scene)
-        except ShaderError:  # (cannot happen for a scene that compiled, less one effect)
-            self.effect_costs.record(measurement, math.nan)
-            return 0.0
-        w, h = self.effect_costs.measure_size
-        t = time.perf_counter()
-        self.view.draw_scratch(pair, measurement.scene, (w, h), (0, 0, w, h))
-        self.ctx.finish()
-        took = time.perf_counter() - t
-        self.effect_costs.record(measurement, took)
-        return took
+        cost = self.scheduler.cost
+        used = 0.0
+        while (m := self.effect_costs.next(self.scene, size, int(self.scheduler.budget_s / max(cost.per_pixel, 1e-12)),
+                                           self.scheduler.tile_side())) is not None:
+            if used > 0.0 and spent + used + cost.high * m.pixels > self.scheduler.budget_s:
+                break
+            try:
+                pair = self.renderer.program(m.scene)
+            except ShaderError:  # (cannot happen for a scene that compiled, less one effect)
+                self.effect_costs.record(m, math.nan)
+                continue
+            t = time.perf_counter()
+            self.view.draw_scratch(pair, m.scene, size, m.region)
+            self.ctx.finish()
+            took = time.perf_counter() - t
+            self.effect_costs.record(m, took)
+            used += took
+        return used
 
     # --- what the panel reads --------------------------------------------------------------------------
 

@@ -1,12 +1,14 @@
-"""The measured cost of each enabled effect: the same small view timed with the scene as it is and
-with that one effect taken out, while the window is otherwise idle (converged), one draw per frame.
+"""The measured cost of each enabled effect: the view timed with the scene as it is and with that one
+effect taken out, while the window is otherwise idle (converged), a few draws per frame.
 
-The measuring size is chosen so that one draw takes about half the frame budget (large enough to rise
-above the timer's noise, small enough to keep the panel responsive). Two warm-up rounds come first: the
-first draw of a program pays the shader JIT (llvmpipe compiles again for each new pipeline state). The
-cost shown is median(with) - median(without) over `repeats` rounds, scaled by pixel count from the
-measuring size to the window's, in milliseconds per full frame. It is a measurement on this machine,
-noisy at the level of a millisecond or so; a negative difference is shown as it is, not hidden.
+The draws are full-resolution tiles spread over the view (every n-th tile of the window's tiling, about
+one frame budget's worth of pixels in all), drawn where they belong in the full image: a smaller image
+of the same view would not do, because the hit threshold follows the pixel footprint and coarser pixels
+march, shade and shadow differently. Two warm-up rounds come first (the first draw of a program pays the
+shader JIT, and llvmpipe compiles again for each new pipeline state). The cost shown is
+median(with) - median(without) over `repeats` rounds, scaled by pixel count from the tiles drawn to the
+whole window, in milliseconds per full frame. It is a measurement on this machine, noisy when other work
+shares the CPU; a negative difference is shown as it is, not hidden.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ import statistics
 from dataclasses import dataclass, field
 
 from ..scene import Scene
+from .progressive import Region, plan_tiles
 
 WITH = ""  # the variant name of the scene as it is
 
@@ -23,7 +26,13 @@ WITH = ""  # the variant name of the scene as it is
 class Measurement:
     variant: str  # WITH, or the name of the effect taken out
     scene: Scene
+    region: Region  # a tile of the full-size image
+    round: int
     warmup: bool
+
+    @property
+    def pixels(self) -> int:
+        return self.region[2] * self.region[3]
 
 
 @dataclass
@@ -31,23 +40,24 @@ class EffectCosts:
     repeats: int = 5
     warmups: int = 2
     scene: Scene | None = None  # what the costs were (or are being) measured for
-    measure_size: tuple[int, int] = (1, 1)
     full_size: tuple[int, int] = (1, 1)
+    measured_pixels: int = 0  # per round and variant
     costs_ms: dict[str, float] = field(default_factory=dict)
     _plan: list[Measurement] = field(default_factory=list)
-    _times: dict[str, list[float]] = field(default_factory=dict)
+    _times: dict[tuple[str, int], float] = field(default_factory=dict)
 
-    def next(self, scene: Scene, full_size: tuple[int, int], pixels: int) -> Measurement | None:
+    def next(self, scene: Scene, full_size: tuple[int, int], pixels: int, tile: int) -> Measurement | None:
         """What to time next for this scene (call only when the window is idle), or None when done.
-        `pixels` is how many pixels one measuring draw should have (a new measurement only)."""
+        A new measurement draws about `pixels` pixels per round, in tiles of side `tile`."""
         if scene != self.scene or full_size != self.full_size:
-            self._start(scene, full_size, pixels)
+            self._start(scene, full_size, pixels, tile)
         return self._plan[0] if self._plan else None
 
     def record(self, measurement: Measurement, seconds: float) -> None:
         self._plan.pop(0)
         if not measurement.warmup:
-            self._times.setdefault(measurement.variant, []).append(seconds)
+            key = (measurement.variant, measurement.round)
+            self._times[key] = self._times.get(key, 0.0) + seconds
         if not self._plan:
             self._finish()
 
@@ -55,22 +65,25 @@ class EffectCosts:
     def measuring(self) -> bool:
         return bool(self._plan)
 
-    def _start(self, scene: Scene, full_size: tuple[int, int], pixels: int) -> None:
+    def _start(self, scene: Scene, full_size: tuple[int, int], pixels: int, tile: int) -> None:
         self.scene, self.full_size = scene, full_size
-        w, h = full_size
-        scale = min(1.0, (max(pixels, 256) / (w * h)) ** 0.5)
-        self.measure_size = (max(16, round(w * scale)), max(16, round(h * scale)))
-        self._times = {}
+        self._times, self._plan = {}, []
         self.costs_ms = {k: v for k, v in self.costs_ms.items() if k in scene.effects}
+        if not scene.effects:
+            return
+        tiles = plan_tiles(full_size, max(8, tile))
+        per_tile = sum(w * h for _, _, w, h in tiles) / len(tiles)
+        stride = max(1, round(len(tiles) * per_tile / max(pixels, 1)))
+        chosen = tiles[::stride]
+        self.measured_pixels = sum(w * h for _, _, w, h in chosen)
         variants = [(WITH, scene)] + [(name, scene.with_effect(name, False)) for name in sorted(scene.effects)]
-        self._plan = []
-        for _ in range(self.warmups if scene.effects else 0):
-            self._plan += [Measurement(v, s, True) for v, s in variants]
-        for _ in range(self.repeats if scene.effects else 0):
-            self._plan += [Measurement(v, s, False) for v, s in variants]
+        for r in range(self.warmups + self.repeats):
+            for region in chosen:
+                self._plan += [Measurement(v, s, region, r, r < self.warmups) for v, s in variants]
 
     def _finish(self) -> None:
-        scale = (self.full_size[0] * self.full_size[1]) / (self.measure_size[0] * self.measure_size[1])
-        base = statistics.median(self._times[WITH])
-        self.costs_ms = {name: 1000.0 * scale * (base - statistics.median(times))
-                         for name, times in self._times.items() if name != WITH}
+        scale = self.full_size[0] * self.full_size[1] / max(1, self.measured_pixels)
+        rounds = range(self.warmups, self.warmups + self.repeats)
+        base = statistics.median(self._times[(WITH, r)] for r in rounds)
+        self.costs_ms = {name: 1000.0 * scale * (base - statistics.median(self._times[(name, r)] for r in rounds))
+                         for name in sorted(self.scene.effects)}

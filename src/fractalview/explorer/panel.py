@@ -175,9 +175,9 @@ class Panel:
         if app.effect_costs.measuring and not app.problems():
             imgui.text_colored(DIM, "measuring effect costs...")
         elif app.effect_costs.costs_ms:
-            w, h = app.effect_costs.measure_size
             fw, fh = app.effect_costs.full_size
-            imgui.text_colored(DIM, f"costs: ms per {fw}x{fh} frame, timed at {w}x{h}")
+            share = app.effect_costs.measured_pixels / max(1, fw * fh)
+            imgui.text_colored(DIM, f"costs: ms per {fw}x{fh} frame, timed on {share:.0%} of it")
 
     def _camera(self, app, intents) -> None:
         if not self._header("Camera and views", "camera"):
