@@ -290,6 +290,20 @@ def test_a_resize_restarts():
     assert jobs[0].kind == "preview" and jobs[0].image == (80, 50)
 
 
+def test_previews_and_tiles_keep_separate_costs():
+    """Previews may be drawn at a draft quality, cheaper per pixel: that must not make tiles too big."""
+    scheduler = Scheduler(budget_s=0.05, settle_s=0.0)
+    size = (640, 400)
+    run_frame(scheduler, 0.0, size, True, 1, 1e-8)  # cheap previews
+    run_frame(scheduler, 0.1, size, True, 1, 1e-8)
+    scheduler.begin_frame(0.2, size, False, 1)
+    job = scheduler.next_job(0.0)
+    scheduler.finished(job, job.pixels * 1e-6)  # full quality is a hundred times dearer
+    assert scheduler.cost.per_pixel == pytest.approx(1e-6) and scheduler.preview_cost.per_pixel == pytest.approx(1e-8)
+    spent, _ = run_frame(scheduler, 0.3, size, False, 1, 1e-6)
+    assert spent <= 0.05 * 1.1
+
+
 def test_tiles_cover_the_image_centre_first():
     tiles = plan_tiles((100, 70), 32)
     covered = np.zeros((70, 100), int)

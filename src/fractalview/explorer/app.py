@@ -22,9 +22,10 @@ from imgui_bundle import imgui  # noqa: E402
 from imgui_bundle.python_backends.glfw_backend import GlfwRenderer  # noqa: E402
 
 from ..context import ContextError  # noqa: E402
+from ..presets import presets, with_preset  # noqa: E402
 from ..renderer import Renderer  # noqa: E402
-from ..scene import Scene  # noqa: E402
-from ..shader_build import ShaderError  # noqa: E402
+from ..scene import Scene, SceneError  # noqa: E402
+from ..shader_build import ShaderError, structural_defines  # noqa: E402
 from . import hot_reload, screenshots  # noqa: E402
 from .actions import Actions, save_path  # noqa: E402
 from .bookmarks import Bookmarks  # noqa: E402
@@ -56,6 +57,9 @@ class Stats:
         self.render_ms += w * (1000.0 * render_s - self.render_ms)
 
 
+DRAFT = "draft"  # the quality preset previews are drawn with while the view moves
+
+
 class App(Actions):
     def __init__(self, scene: Scene, source: str | None, settings: Settings):
         self.settings = settings
@@ -82,6 +86,7 @@ class App(Actions):
         self.controller = CameraController(self._distance)
         self.camera_distance = math.nan
         self._drawn = None
+        self._draft_of = None
         self._ui_map_written = None
         self._open_window()
         self.watcher = hot_reload.ShaderWatcher()
@@ -200,7 +205,8 @@ class App(Actions):
         if pair is None:  # nothing has ever compiled: nothing to draw
             return 0.0, 0
         if self.programs.fresh(scene):
-            self.scheduler.cost.skip_next()
+            self.scheduler.skip_next()
+        preview = self._draft(scene)
         drawn = (scene, id(pair[0]), self.programs.generation)
         self.scheduler.begin_frame(now, size, drawn != self._drawn, self.samples)
         self._drawn = drawn
@@ -210,7 +216,7 @@ class App(Actions):
                 spent += self._screenshot_steps(spent)
             while (job := self.scheduler.next_job(spent)) is not None:
                 t = time.perf_counter()
-                self.view.run(job, pair, scene)
+                self.view.run(job, pair, preview if job.kind == "preview" else scene)
                 self.ctx.finish()
                 took = time.perf_counter() - t
                 self.scheduler.finished(job, took)
@@ -221,6 +227,27 @@ class App(Actions):
         except (KeyError, moderngl.Error) as exc:  # declarations and scene out of step after a reload
             self.reload_problem = f"cannot draw: {exc}"
         return spent, jobs
+
+    def _draft(self, scene: Scene) -> Scene:
+        """The scene as previews draw it while moving: with the draft quality preset, when that keeps
+        the same program (a preset that changed a compile-time option would cost a compile mid-move)."""
+        if self._draft_of is not None and self._draft_of[0] is scene:
+            return self._draft_of[1]
+        draft = scene
+        if DRAFT in presets():
+            try:
+                candidate = with_preset(scene, DRAFT)
+            except SceneError:
+                candidate = scene
+            if structural_defines(candidate) == structural_defines(scene):
+                draft = candidate
+        self._draft_of = (scene, draft)
+        return draft
+
+    @property
+    def drafting(self) -> bool:
+        """True when previews are drawn at the draft quality."""
+        return self._draft_of is not None and self._draft_of[1] is not self._draft_of[0]
 
     def _screenshot_steps(self, spent: float) -> float:
         job, used = self.screenshot, 0.0

@@ -94,7 +94,8 @@ class Panel:
     def _status(self, app, intents) -> None:
         status = app.scheduler.status
         colour = GREEN if status.phase == "converged" else DIM
-        imgui.text_colored(colour, status.describe())
+        draft = " (draft)" if status.phase == "moving" and app.drafting else ""
+        imgui.text_colored(colour, status.describe() + draft)
         self.widgets.record("status")
         w, h = status.resolution
         imgui.same_line()
@@ -172,7 +173,7 @@ class Panel:
                 imgui.indent()
                 self._params(unit.params, scene.effects[name], ("effects", name), intents)
                 imgui.unindent()
-        if app.effect_costs.measuring and not app.problems():
+        if app.effect_costs.measuring and not app.scheduler.busy and not app.problems():
             imgui.text_colored(DIM, "measuring effect costs...")
         elif app.effect_costs.costs_ms:
             fw, fh = app.effect_costs.full_size

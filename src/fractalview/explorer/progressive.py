@@ -1,7 +1,8 @@
 """What to draw each frame so the window stays responsive on a slow GL (no GL here, only decisions).
 
 While the scene keeps changing (flying, dragging a slider) every frame draws one preview of the whole
-view at a reduced resolution, chosen from the measured cost per pixel so that it fits the frame budget.
+view at a reduced resolution, chosen from the measured cost per pixel of previews (the app may draw them
+at a draft quality) so that it fits the frame budget.
 Once the scene has been still for `settle_s`, the full-resolution image is drawn in tiles, as many per
 frame as fit the budget (always at least one), centre first; then further passes with sub-pixel jitter
 are accumulated for anti-aliasing until `samples` passes are in: converged. On a fast GPU the preview is
@@ -72,6 +73,11 @@ class CostModel:
     def skip_next(self) -> None:
         self._skip = 1
 
+    def seed(self, other: "CostModel") -> None:
+        """Start from another model's estimate until this one has measured something."""
+        if not self._measured:
+            self.per_pixel, self.high = other.per_pixel, other.high
+
     def record(self, pixels: int, seconds: float) -> None:
         if self._skip:
             self._skip -= 1
@@ -95,7 +101,8 @@ class Scheduler:
                  min_tile: int = 32):
         self.budget_s, self.settle_s = budget_s, settle_s
         self.min_scale, self.min_tile = min_scale, min_tile
-        self.cost = CostModel()
+        self.cost = CostModel()  # full-quality tiles (and screenshots, effect timing)
+        self.preview_cost = CostModel()  # previews, which may be drawn at a draft quality
         self.size = (0, 0)
         self.samples = 1
         self.phase = MOVING
@@ -154,7 +161,7 @@ class Scheduler:
         return Job("tile", self.size, region, self._sample, jitter(self._sample), restart)
 
     def finished(self, job: Job, seconds: float) -> None:
-        self.cost.record(job.pixels, seconds)
+        (self.preview_cost if job.kind == "preview" else self.cost).record(job.pixels, seconds)
         self.resolution = job.image
         if job.kind == "tile" and job.restart:
             self.accumulated = 0
@@ -185,7 +192,7 @@ class Scheduler:
 
     def preview_size(self) -> tuple[int, int]:
         w, h = self.size
-        scale = math.sqrt(self.budget_s / max(self.cost.seconds(w * h), 1e-12))
+        scale = math.sqrt(self.budget_s / max(self.preview_cost.seconds(w * h), 1e-12))
         scale = min(1.0, max(self.min_scale, scale))
         if scale < 1.0:  # steps of 1/32, so the size does not flicker with noise in the timing
             scale = max(self.min_scale, math.floor(scale * 32) / 32)
@@ -199,7 +206,13 @@ class Scheduler:
         side = int(math.sqrt(pixels)) // 16 * 16
         return max(self.min_tile, min(side, max(w, h)))
 
+    def skip_next(self) -> None:
+        """A new program: its first draws pay the shader JIT, whichever kind they are."""
+        self.cost.skip_next()
+        self.preview_cost.skip_next()
+
     def _start_pass(self, sample: int, restart: bool) -> None:
+        self.cost.seed(self.preview_cost)
         self._sample = sample
         self.phase = REFINING if sample == 0 else ANTIALIASING
         self._tiles = plan_tiles(self.size, self.tile_side())
