@@ -50,6 +50,11 @@ def distance(scene) -> float:
     return float(reference(scene.fractal).de(np.array([scene.camera["position"]]), scene.params)[0])
 
 
+def distance_of(data: dict) -> float:
+    """The reference DE at the camera of a scene given as plain data (the explorer's widget map)."""
+    return float(reference(data["fractal"]).de(np.array([data["camera"]["position"]]), data["params"])[0])
+
+
 def forward(scene) -> np.ndarray:
     f = np.subtract(scene.camera["target"], scene.camera["position"])
     return f / np.linalg.norm(f)
@@ -74,10 +79,16 @@ def test_fly_in_change_power_toggle_shadows_and_screenshot(explorers):
     assert start.camera == opened.camera and start.params == opened.params
     assert "soft_shadows" in start.effects
 
-    # fly: hold W with the pointer over the fractal
+    # fly: hold W with the pointer over the fractal, until the camera has come well closer (however slow
+    # the frames are: a frame's step is bounded, so a loaded machine flies less far per second)
     w, h = app.ui()["window"]
     app.move_pointer(w * 0.8, h * 0.5)
-    app.hold("w", 1.2)
+    app.x.xdotool("keydown", "w")
+    try:
+        app.wait(lambda: distance_of(app.ui()["scene"]) < 0.6 * distance(start), 60, "W to fly the camera in")
+    finally:
+        app.x.xdotool("keyup", "w")
+    app.steady_scene(what="the flight to end")
     flown_png = app.screenshot()
     flown = fractalview.load_scene(flown_png)
     step = np.subtract(flown.camera["position"], start.camera["position"])
