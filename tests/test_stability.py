@@ -228,3 +228,21 @@ def test_double_precision_is_refused_where_the_de_is_float_only():
     for name in float_only:
         with pytest.raises(SceneError, match=r"\[quality\] precision: .* has no double-precision DE"):
             scene_of(name).edited("quality", "precision", "double")
+
+
+def continuity_cases():
+    for name in fractal_names():
+        for param in catalog.fractals()[name].params:
+            if param.type == "float" and param.min is not None and param.max is not None:
+                for edge, inward in ((param.min, 1.0), (param.max, -1.0)):
+                    yield pytest.param(name, param.key, edge, inward * 1e-4 * (param.max - param.min),
+                                       id=f"{name}-{param.key}-{edge:g}")
+
+
+@pytest.mark.parametrize("name, key, edge, step", list(continuity_cases()))
+def test_image_at_a_parameter_edge_is_continuous_with_just_inside(renderer, name, key, edge, step):
+    scene = bare(scene_of(name))
+    at_edge = renderer.render(scene.edited("params", key, edge), W, H)
+    inside = renderer.render(scene.edited("params", key, edge + step), W, H)
+    assert np.abs(at_edge.color - inside.color).mean() < 0.01
+    assert (at_edge.hit != inside.hit).mean() < 0.02
