@@ -82,3 +82,13 @@ def test_list_shows_every_fractal_and_effect_with_parameters():
         for param in unit.params:
             assert param.key in result.stdout and param.help in result.stdout
     assert "power          float  2..16            default 8.0" in result.stdout
+
+
+def test_output_must_be_a_png_and_counts_positive(tmp_path):
+    result = run("render", ROOT / "scenes/menger.toml", "-o", tmp_path / "x.jpg", "--size", "8x8")
+    assert result.returncode == 2 and "give it a .png name" in result.stderr
+    assert not (tmp_path / "x.jpg").exists()
+    result = run("bench", "effects", "--runs", "0", "--out", tmp_path)
+    assert result.returncode == 2 and "--runs: expected a whole number of at least 1" in result.stderr
+    result = run("bench", "accuracy", "--fractal", "nope", "--out", tmp_path)
+    assert result.returncode == 2 and "unknown fractal 'nope'" in result.stderr

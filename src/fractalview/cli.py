@@ -31,6 +31,9 @@ def main(argv: list[str] | None = None) -> int:
     except USER_ERRORS as exc:
         print(f"fractalview: error: {exc}", file=sys.stderr)
         return 2
+    except OSError as exc:  # e.g. a benchmark's --out folder that cannot be written
+        print(f"fractalview: error: {exc.filename or ''}: {exc.strerror or exc}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         return 130
 
@@ -45,6 +48,16 @@ def _size(text: str) -> tuple[int, int]:
     return w, h
 
 
+def _positive(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a whole number of at least 1, got {text!r}")
+    return value
+
+
 def _render(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(prog="fractalview render", description="Render a scene to a PNG.")
     parser.add_argument("scene", help="a .toml scene or a PNG that fractalview wrote")
@@ -56,6 +69,8 @@ def _render(argv: list[str]) -> int:
     from . import load_scene, render, save_png
     from .presets import with_preset
 
+    if Path(args.output).suffix.lower() != ".png":
+        raise OutputError(f"{args.output}: the output is a PNG; give it a .png name")
     scene = load_scene(args.scene)
     if args.quality:
         scene = with_preset(scene, args.quality)
@@ -121,7 +136,7 @@ def _bench(argv: list[str]) -> int:
     parser.add_argument("--fractal", action="append", help="only this fractal (repeatable)")
     parser.add_argument("--size", type=_size, default=None, metavar="WxH",
                         help="default 1280x720 (scenes), 640x360 (effects, mesh), 320x180 (accuracy)")
-    parser.add_argument("--runs", type=int, default=None, help="timed frames per variant, median (default 5, 3)")
+    parser.add_argument("--runs", type=_positive, default=None, help="timed frames per variant, median (default 5, 3)")
     parser.add_argument("--full", action="store_true", help="accuracy: a wider sweep (takes longer)")
     parser.add_argument("--out", type=Path, default=Path("docs"), help="folder for the report (default docs/)")
     args = parser.parse_args(argv)
