@@ -20,6 +20,7 @@ from .shader_build import ShaderError
 
 USER_ERRORS = (SceneError, OutputError, ShaderError, ContextError, PreprocessError, DeclarationError)
 SUBCOMMANDS = ("render", "list", "bench")
+MAX_PIXELS = 64 * 10**6  # the frame's float arrays take about 60 bytes a pixel
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -43,8 +44,9 @@ def _size(text: str) -> tuple[int, int]:
         w, h = (int(v) for v in text.lower().split("x"))
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected WIDTHxHEIGHT like 640x360, got {text!r}") from None
-    if not (1 <= w <= 32768 and 1 <= h <= 32768):
-        raise argparse.ArgumentTypeError(f"size must be between 1x1 and 32768x32768, got {text!r}")
+    if not (1 <= w <= 16384 and 1 <= h <= 16384) or w * h > MAX_PIXELS:
+        raise argparse.ArgumentTypeError(
+            f"size must be between 1x1 and 16384x16384 and at most {MAX_PIXELS // 10**6} megapixels, got {text!r}")
     return w, h
 
 

@@ -91,7 +91,7 @@ class Renderer:
         if width < 1 or height < 1:
             raise ValueError(f"image size must be at least 1x1, got {width}x{height}")
         samples = scene.quality["aa"]
-        colour = np.zeros((height, width, 3), np.float64)
+        colour = np.zeros((height, width, 3), np.float32)
         aux = np.zeros((height, width, 4), np.float32)
         normal = np.zeros((height, width, 3), np.float32)
         stages = np.zeros((height, width, 4), np.float32)
