@@ -171,7 +171,12 @@ def _explore(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(
         prog="fractalview", description="Explore a 3D fractal (subcommands: render, list).")
     parser.add_argument("scene", nargs="?", help="a .toml scene or a fractalview PNG (default: the Mandelbulb)")
+    parser.add_argument("--window", type=_size, metavar="WxH", help="initial window size (default 1280x720)")
+    parser.add_argument("--screenshots", type=Path, metavar="DIR", help="folder for screenshots (default screenshots/)")
+    parser.add_argument("--budget", type=_positive, metavar="MS", help="frame time to hold while moving (default 66)")
+    parser.add_argument("--samples", type=_positive, metavar="N", help="samples accumulated when still (default 4)")
     args = parser.parse_args(argv)
     from .explorer import explore
 
-    return explore(args.scene)
+    return explore(args.scene, window=args.window, screenshots=args.screenshots,
+                   budget_s=args.budget / 1000.0 if args.budget else None, samples=args.samples)

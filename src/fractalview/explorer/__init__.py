@@ -22,12 +22,17 @@ docs/explorer.md describes the keys, the panel and the settings.
 from __future__ import annotations
 
 
-def explore(scene_path: str | None) -> int:
+def explore(scene_path: str | None, **overrides) -> int:
+    """Open the explorer; `overrides` (screenshots, window, budget_s, samples: from the command line)
+    take the place of the environment's settings."""
     from ..paths import default_scene
     from ..scene_io import load_scene
     from . import settings
 
-    config = settings.from_environment()
+    import dataclasses
+
+    config = dataclasses.replace(settings.from_environment(),
+                                 **{k: v for k, v in overrides.items() if v is not None})
     scene = load_scene(scene_path or default_scene())  # a broken scene ends here: one line, status 2
     from .app import run
 

@@ -1,4 +1,5 @@
-"""The explorer's settings from the environment (the command line is `fractalview [SCENE]`).
+"""The explorer's settings from the environment; `fractalview [SCENE] --window/--screenshots/--budget/
+--samples` override the first four.
 
     FRACTALVIEW_SCREENSHOTS   folder for screenshots (default ./screenshots)
     FRACTALVIEW_WINDOW        initial window size, WIDTHxHEIGHT (default 1280x720)
