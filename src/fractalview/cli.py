@@ -138,7 +138,7 @@ def _bench(argv: list[str]) -> int:
     parser.add_argument("--fractal", action="append", help="only this fractal (repeatable)")
     parser.add_argument("--size", type=_size, default=None, metavar="WxH",
                         help="default 1280x720 (scenes), 640x360 (effects, mesh), 320x180 (accuracy)")
-    parser.add_argument("--runs", type=_positive, default=None, help="timed frames per variant, median (default 5, 3)")
+    parser.add_argument("--runs", type=_positive, default=None, help="timed frames per variant, median (default 5)")
     parser.add_argument("--full", action="store_true", help="accuracy: a wider sweep (takes longer)")
     parser.add_argument("--out", type=Path, default=Path("docs"), help="folder for the report (default docs/)")
     args = parser.parse_args(argv)
@@ -164,7 +164,7 @@ def _bench(argv: list[str]) -> int:
         return effects.run(args.fractal, *(args.size or (640, 360)), args.runs or 5, args.out)
     from .bench import accuracy
 
-    return accuracy.run(args.fractal, *(args.size or (320, 180)), args.runs or 3, args.full, args.out)
+    return accuracy.run(args.fractal, *(args.size or (320, 180)), args.runs or 5, args.full, args.out)
 
 
 def _explore(argv: list[str]) -> int:

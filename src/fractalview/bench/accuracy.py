@@ -169,6 +169,14 @@ def report(rows: list[dict], header: str) -> str:
         if len(m) == len(MARCHING):
             lines.append(f"| {fractal} | " + " | ".join(str(m[k]["de_evals_per_pixel"]) for k in MARCHING) + " | "
                          + " | ".join(f"{m[k]['colour_mae']:.4f}" for k in MARCHING) + " |")
+    names = list(presets())
+    lines += ["", "## Presets", "", "Time per frame (ms) and colour MAE of each quality preset "
+              "(src/fractalview/quality_presets.toml), each fractal's scene:", "",
+              "| fractal | " + " | ".join(f"{n} ms | {n} MAE" for n in names) + " |",
+              "|---|" + "---:|---:|" * len(names)]
+    for fractal in dict.fromkeys(r["fractal"] for r in rows):
+        m = {r["value"]: r for r in rows if r["fractal"] == fractal and r["knob"] == "preset"}
+        lines.append(f"| {fractal} | " + " | ".join(f"{m[n]['ms']} | {m[n]['colour_mae']:.4f}" for n in names) + " |")
     lines.append("")
     for fractal in dict.fromkeys(r["fractal"] for r in rows):
         mine = [r for r in rows if r["fractal"] == fractal]

@@ -1,5 +1,5 @@
 """Frame timing as the project measures it: perf_counter around the draws plus ctx.finish(),
-the median of several runs after a warm-up run (which also pays the shader JIT)."""
+the median of several runs after two warm-up runs (which also pay the shader JIT)."""
 
 from __future__ import annotations
 
@@ -22,7 +22,8 @@ def draw_frame(renderer: Renderer, scene: Scene, width: int, height: int, tile: 
 
 def frame_seconds(renderer: Renderer, scene: Scene, width: int, height: int, runs: int = 5,
                   entry: str = "core/main.glsl") -> float:
-    draw_frame(renderer, scene, width, height, entry=entry)  # warm-up: compile, JIT, allocate
+    for _ in range(2):  # warm-up: compile, JIT (llvmpipe builds shader variants lazily), allocate
+        draw_frame(renderer, scene, width, height, entry=entry)
     times = []
     for _ in range(runs):
         start = time.perf_counter()
