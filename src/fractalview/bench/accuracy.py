@@ -209,7 +209,7 @@ def run(fractals: list[str] | None, width: int, height: int, runs: int, full: bo
         "# What accuracy costs in time\n\n"
         f"Each fractal's scene (as saved in scenes/, effects included) at {width}x{height}, one [quality] knob "
         "changed at a time, the rest at their defaults (bold). Time: median of "
-        f"{runs} frames after a warm-up, perf_counter around the draws plus ctx.finish() (times aa samples for "
+        f"{runs} frames after two warm-up frames, perf_counter around the draws plus ctx.finish() (times aa samples for "
         "the aa rows). Error: against a converged reference of the same view (epsilon 0.1, 2048 steps, step "
         "factor 0.5, central normals at 0.25 footprints, 512 shadow steps, 16 samples per pixel), so a "
         "1-sample variant's error includes its aliasing, which only aa lowers. Colour MAE is the "

@@ -83,7 +83,7 @@ def run(fractals: list[str] | None, width: int, height: int, runs: int, folder: 
     print(f"effects benchmark at {width}x{height}, median of {runs} after a warm-up")
     rows = measure(renderer, fractals, width, height, runs)
     header = (f"# What each effect costs\n\nEach row is the fractal's scene with only that effect on (or as "
-              f"saved), rendered at {width}x{height}: median of {runs} frames after a warm-up, perf_counter "
+              f"saved), rendered at {width}x{height}: median of {runs} frames after two warm-up frames, perf_counter "
               f"around the draws plus ctx.finish(). 'x bare' is the ratio to the bare scene measured in the "
               f"same run. The first row of each fractal is shaders/core/bare_main.glsl, a main() written by "
               f"hand with no effect hooks: the bare scene (no effects listed) should cost the same, within "

@@ -15,7 +15,7 @@ def run(folder: Path, width: int, height: int, runs: int) -> int:
     renderer = Renderer()
     lines = ["# Render time of each scene", "",
              f"Each scene in scenes/ as saved (its effects and quality included) at {width}x{height}: median of "
-             f"{runs} frames after a warm-up, perf_counter around the draws plus ctx.finish(). "
+             f"{runs} frames after two warm-up frames, perf_counter around the draws plus ctx.finish(). "
              f"Machine: {machine_description(renderer)}.", "",
              "| scene | fractal | ms per frame | DE evals / pixel | hit pixels |", "|---|---|---:|---:|---:|"]
     for path in sorted(scenes_dir().glob("*.toml")):
