@@ -118,9 +118,14 @@ def test_compile_error_names_the_file_and_line(renderer, monkeypatch):
         return text
 
     monkeypatch.setattr(catalog, "read_shader", broken)
+    catalog.reload()  # as after an edit on disk: forget what was read and composed
     line = next(i for i, l in enumerate(original("fractals/menger.glsl").splitlines(), 1) if "real scale = 1.0;" in l)
-    with pytest.raises(ShaderError, match=rf"shaders/fractals/menger.glsl:{line}: .*undefined_symbol"):
-        renderer.program(scene_of("menger"))
+    try:
+        with pytest.raises(ShaderError, match=rf"shaders/fractals/menger.glsl:{line}: .*undefined_symbol"):
+            renderer.program(scene_of("menger"))
+    finally:
+        monkeypatch.undo()
+        catalog.reload()
 
 
 def test_de_evaluations_are_counted_by_stage(renderer):

@@ -47,6 +47,9 @@ def reload() -> None:
     """Forget what was read, after shader files changed on disk (hot reload)."""
     for fn in (fractals, effects, sections):
         fn.cache_clear()
+    from .shader_build import forget_composed  # composed sources too
+
+    forget_composed()
 
 
 def read_shader(name: str) -> str:

@@ -7,6 +7,7 @@ keyed by a hash of the composed source.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import re
 from dataclasses import dataclass
@@ -77,25 +78,41 @@ def structural_defines(scene) -> dict[str, None]:
     return defines
 
 
+def structure_key(scene) -> tuple:
+    """All of a scene that its composed source depends on; scenes with equal keys share a program."""
+    formula = scene.hybrid["formula"] if scene.hybrid else None
+    return scene.fractal, formula, tuple(sorted(scene.effects)), tuple(structural_defines(scene))
+
+
 def fragment_source(scene, entry: str = "core/main.glsl") -> FragmentSource:
-    """The composed fragment shader; `entry` is the file holding main() (core/probe.glsl: the DE probe)."""
-    defines = structural_defines(scene)
+    """The composed fragment shader; `entry` is the file holding main() (core/probe.glsl: the DE probe).
+    Composed once per structure until the shaders are reloaded (catalog.reload): a draw reads no files."""
+    return _composed(*structure_key(scene), entry)
+
+
+@functools.cache
+def _composed(fractal: str, formula: str | None, effects: tuple[str, ...], defines: tuple[str, ...],
+              entry: str) -> FragmentSource:
     lines = [GLSL_VERSION]
-    if scene.quality["precision"] == "double":
+    if "QUALITY_PRECISION_DOUBLE" in defines:
         lines.append("#extension GL_ARB_gpu_shader_fp64 : require")
-    lines += ['#include "core/prelude.glsl"', f'#include "fractals/{scene.fractal}.glsl"']
-    if scene.hybrid:
-        second = scene.hybrid["formula"]
-        lines += [f'#include "fractals/{second}.glsl"', '#include "core/hybrid.glsl"',
-                  _HYBRID_GLUE.format(first=scene.fractal, second=second)]
+    lines += ['#include "core/prelude.glsl"', f'#include "fractals/{fractal}.glsl"']
+    if formula:
+        lines += [f'#include "fractals/{formula}.glsl"', '#include "core/hybrid.glsl"',
+                  _HYBRID_GLUE.format(first=fractal, second=formula)]
     else:
-        lines.append(_GLUE.format(name=scene.fractal))
+        lines.append(_GLUE.format(name=fractal))
     lines.append('#include "core/library.glsl"')
-    lines += [f'#include "effects/{name}.glsl"' for name in sorted(scene.effects)]
+    lines += [f'#include "effects/{name}.glsl"' for name in effects]
     lines.append(f'#include "{entry}"')
-    composed = compose("\n".join(lines) + "\n", "<scene>", _load, defines)
+    composed = compose("\n".join(lines) + "\n", "<scene>", _load, dict.fromkeys(defines))
     files = tuple(name if name.startswith("<") else f"shaders/{name}" for name in composed.files)
-    return FragmentSource(Composed(composed.source, files), tuple(defines))
+    return FragmentSource(Composed(composed.source, files), defines)
+
+
+def forget_composed() -> None:
+    """The shader files changed: compose again at the next request."""
+    _composed.cache_clear()
 
 
 def vertex_source() -> str:

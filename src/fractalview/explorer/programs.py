@@ -1,9 +1,9 @@
 """Programs for the explorer: the renderer's, looked up once per scene structure, with the last good
 one kept drawing when a new one fails to compile (e.g. a shader file saved with a typo).
 
-The renderer composes the source from the files on disk at every draw; the explorer draws many tiles a
-frame, so it asks once per structure (fractal, effects, compile-time options) and per generation of the
-shader files (hot reload bumps it). A source that fails is remembered, not retried every frame.
+The explorer asks the renderer once per structure (shader_build.structure_key: fractal, hybrid formula,
+effects, compile-time options) and per generation of the shader files (hot reload bumps it). A source
+that fails is remembered, not retried every frame.
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ from __future__ import annotations
 from ..preprocessor import PreprocessError
 from ..renderer import Renderer
 from ..scene import Scene
-from ..shader_build import ShaderError, structural_defines
+from ..shader_build import ShaderError, forget_composed, structure_key
 
 
 class Programs:
@@ -27,10 +27,11 @@ class Programs:
         """Shader files changed: compose and compile again at the next lookup."""
         self.generation += 1
         self._known.clear()
+        forget_composed()
 
     def get(self, scene: Scene):
         """(program, vao) for the scene, or the last good pair (None before any) if it does not compile."""
-        key = (self.generation, scene.fractal, tuple(sorted(scene.effects)), tuple(structural_defines(scene)))
+        key = (self.generation, *structure_key(scene))
         found = self._known.get(key)
         if found is None:
             try:
@@ -48,6 +49,6 @@ class Programs:
     def fresh(self, scene: Scene) -> bool:
         """True if the scene's program was not used for the previous frame (so its first draw pays
         the shader JIT and should not be taken as a timing)."""
-        key = (self.generation, scene.fractal, tuple(sorted(scene.effects)), tuple(structural_defines(scene)))
+        key = (self.generation, *structure_key(scene))
         fresh, self._last_key = key != self._last_key, key
         return fresh
