@@ -5,6 +5,7 @@ import pytest
 
 import fractalview
 from fractalview import catalog
+from fractalview.paths import scenes_dir
 from fractalview.shader_build import ShaderError
 from conftest import assert_finite_frame, fractal_names, scene_of
 
@@ -100,7 +101,7 @@ def test_dragging_a_slider_does_not_recompile(renderer):
 
 
 def test_api_render_and_load(tmp_path):
-    scene = fractalview.load_scene(scene_of("menger").fractal and "scenes/menger.toml")
+    scene = fractalview.load_scene(scenes_dir() / "menger.toml")
     frame = fractalview.render(scene, 16, 9)
     assert frame.color.shape == (9, 16, 3) and 0.0 <= frame.color.min() and frame.color.max() <= 1.0
 

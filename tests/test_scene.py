@@ -101,3 +101,12 @@ def test_switching_fractal_takes_its_defaults():
     scene = scene_from_dict({"fractal": "mandelbulb", "params": {"power": 3.0}}, "m")
     other = scene.with_fractal("menger")
     assert other.fractal == "menger" and other.params == catalog.fractals()["menger"].defaults()
+
+
+def test_camera_edits_are_checked():
+    scene = scene_from_toml(MINIMAL, "m")
+    with pytest.raises(SceneError, match=r"\[camera\] zoom: unknown key"):
+        scene.with_camera(zoom=2.0)
+    with pytest.raises(SceneError, match=r"\[camera\] target: must differ from position"):
+        scene.with_camera(target=scene.camera["position"])
+    assert scene.with_camera(fov=30).camera["fov"] == 30.0

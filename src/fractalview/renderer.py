@@ -128,6 +128,15 @@ class Renderer:
 
     def probe(self, scene: Scene, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The shader's DE and iteration count at each of N points (N x 3), as float32 and int32 arrays."""
+        raw = self._probe_outputs(scene, points)
+        return raw[:, 0].copy(), raw[:, 1].astype(np.int32)
+
+    def probe_bound(self, scene: Scene) -> float:
+        """The shader's scene_bound() for this scene (to check it against the reference's)."""
+        return float(self._probe_outputs(scene, np.zeros((1, 3)))[0, 3])
+
+    def _probe_outputs(self, scene: Scene, points: np.ndarray) -> np.ndarray:
+        """core/probe.glsl's output per point: DE, iterations, orbit radius, scene_bound()."""
         points = np.asarray(points, np.float64).reshape(-1, 3)
         count = len(points)
         width = min(count, 1024)
@@ -154,13 +163,7 @@ class Renderer:
         finally:
             for texture in textures:
                 texture.release()
-        self._last_probe_bound = float(raw[0, 3])
-        return raw[:, 0].copy(), raw[:, 1].astype(np.int32)
-
-    def probe_bound(self, scene: Scene) -> float:
-        """The shader's scene_bound() for this scene (to check it against the reference's)."""
-        self.probe(scene, np.zeros((1, 3)))
-        return self._last_probe_bound
+        return raw
 
 
 def _tiles(width: int, height: int, tile: int) -> Iterator[tuple[int, int, int, int]]:

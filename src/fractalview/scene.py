@@ -85,8 +85,11 @@ class Scene:
         return scene_from_dict(data, "<edit>")
 
     def with_camera(self, **values: Any) -> Scene:
-        return replace(self, camera={**self.camera, **{k: _check(CAMERA.param(k), v, "<edit>", "camera", k)
-                                                       for k, v in values.items()}})
+        """A copy with camera values changed, checked like a file's [camera] table."""
+        _no_unknown(values, tuple(p.key for p in CAMERA.params), "<edit>", "camera")
+        camera = {**self.camera, **{k: _check(CAMERA.param(k), v, "<edit>", "camera", k) for k, v in values.items()}}
+        _check_camera(camera, "<edit>")
+        return replace(self, camera=camera)
 
 
 def section_params(name: str) -> tuple[Param, ...]:
