@@ -1,10 +1,26 @@
-"""Writing files without losing anything: never replace silently, write to a temporary name, rename."""
+"""Writing files without losing anything: never replace silently, write to a temporary name, then publish.
+
+Every output (renders, screenshots, saved scenes, bookmarks) goes through write_atomically. The data goes to
+a temporary file beside the output and is flushed to disk before it takes the output's name, so a crash or an
+interrupt leaves either the whole file or nothing. Without overwrite, the step that gives the name is itself
+the check: a hard link, or renameat2 with RENAME_NOREPLACE, fails if anything is there. Checking first and
+renaming after would let a second writer, or a file made by another program in between, be replaced.
+"""
 
 from __future__ import annotations
 
+import ctypes
+import errno
+import functools
 import os
-import tempfile
+import secrets
+import stat
 from pathlib import Path
+
+TMP_STEM = 40  # characters of the output's name kept in the temporary one, so any valid name stays writable
+NO_HARD_LINKS = {errno.EPERM, errno.EOPNOTSUPP, errno.ENOTSUP, errno.EMLINK, errno.EXDEV, errno.ENOSYS}
+AT_FDCWD = -100
+RENAME_NOREPLACE = 1
 
 
 class OutputError(Exception):
@@ -13,26 +29,105 @@ class OutputError(Exception):
 
 def write_atomically(path: str | os.PathLike, data: bytes, overwrite: bool = False) -> Path:
     path = Path(path)
-    if path.is_dir():
-        raise OutputError(f"{path}: is a folder, not a file name")
-    if path.exists() and not overwrite:
-        raise OutputError(f"{path}: already exists (pass --overwrite to replace it)")
-    folder = path.parent if str(path.parent) else Path(".")
-    if not folder.is_dir():
-        raise OutputError(f"{path}: folder {folder} does not exist")
-    try:
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
-    except OSError as exc:
-        raise OutputError(f"{path}: cannot write in {folder}: {exc.strerror}") from None
+    folder = _checked_folder(path, overwrite)
+    fd, tmp = _create_temporary(path, folder)
     try:
         with os.fdopen(fd, "wb") as handle:
             handle.write(data)
-        if not overwrite and path.exists():  # appeared while we wrote: keep theirs
-            raise OutputError(f"{path}: already exists (pass --overwrite to replace it)")
-        os.replace(tmp, path)
-    except BaseException as exc:
-        Path(tmp).unlink(missing_ok=True)
+            handle.flush()
+            os.fsync(handle.fileno())  # else a crash can leave the new name on an empty file
+        if overwrite:
+            _keep_mode(path, tmp)
+            os.replace(tmp, path)
+        else:
+            _publish_new(tmp, path)
+    except BaseException as exc:  # KeyboardInterrupt and SystemExit too: never leave a temporary behind
+        tmp.unlink(missing_ok=True)
         if isinstance(exc, OSError):
             raise OutputError(f"{path}: cannot write: {exc.strerror}") from None
         raise
     return path
+
+
+def _checked_folder(path: Path, overwrite: bool) -> Path:
+    """Fail early with a clear message; the publishing step checks for an existing file again, for real."""
+    if path.is_dir():
+        raise OutputError(f"{path}: is a folder, not a file name")
+    if not overwrite and os.path.lexists(path):  # a dangling symlink counts: writing would go where it points
+        raise _exists(path)
+    if not path.parent.is_dir():
+        raise OutputError(f"{path}: folder {path.parent} does not exist")
+    return path.parent
+
+
+def _create_temporary(path: Path, folder: Path) -> tuple[int, Path]:
+    """A new file .NAME.TOKEN.tmp in folder, NAME cut short so the temporary name is never too long.
+
+    Mode 0o666 lets the umask decide, as for any new file; the name matches .*.tmp, how leftovers are found."""
+    for _ in range(100):
+        tmp = folder / f".{path.name[:TMP_STEM]}.{secrets.token_hex(4)}.tmp"
+        try:
+            return os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_CLOEXEC, 0o666), tmp
+        except FileExistsError:
+            continue  # another writer drew the same token: draw again
+        except OSError as exc:
+            raise OutputError(f"{path}: cannot write in {folder}: {exc.strerror}") from None
+    raise OutputError(f"{path}: cannot write in {folder}: no free temporary name")
+
+
+def _keep_mode(path: Path, tmp: Path) -> None:
+    """Replacing a file keeps its permissions rather than those of a new file."""
+    try:
+        mode = stat.S_IMODE(os.stat(path).st_mode)
+    except FileNotFoundError:
+        return
+    os.chmod(tmp, mode)
+
+
+def _publish_new(tmp: Path, path: Path) -> None:
+    """Give tmp the name path, failing if anything is there: a hard link, else renameat2 RENAME_NOREPLACE."""
+    try:
+        os.link(tmp, path)
+    except FileExistsError:
+        raise _exists(path) from None
+    except OSError as exc:
+        if exc.errno not in NO_HARD_LINKS:
+            raise
+        _rename_noreplace(tmp, path)
+    else:
+        os.unlink(tmp)
+
+
+def _rename_noreplace(tmp: Path, path: Path) -> None:
+    renameat2 = _renameat2()
+    if renameat2 is None:
+        raise _cannot_refuse(path)
+    if renameat2(AT_FDCWD, os.fsencode(tmp), AT_FDCWD, os.fsencode(path), RENAME_NOREPLACE) == 0:
+        return
+    err = ctypes.get_errno()
+    if err == errno.EEXIST:
+        raise _exists(path)
+    if err in (errno.EINVAL, errno.ENOSYS, errno.EOPNOTSUPP):  # the filesystem or kernel lacks the flag
+        raise _cannot_refuse(path)
+    raise OSError(err, os.strerror(err), str(path))
+
+
+@functools.cache
+def _renameat2():
+    """libc's renameat2 (Linux, glibc 2.28 or later), or None."""
+    try:
+        func = ctypes.CDLL(None, use_errno=True).renameat2
+    except (OSError, AttributeError, TypeError):
+        return None
+    func.argtypes = [ctypes.c_int, ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_uint]
+    func.restype = ctypes.c_int
+    return func
+
+
+def _exists(path: Path) -> OutputError:
+    return OutputError(f"{path}: already exists (pass --overwrite to replace it)")
+
+
+def _cannot_refuse(path: Path) -> OutputError:
+    return OutputError(f"{path}: cannot write: this filesystem can neither hard-link nor rename without "
+                       "replacing, so a file appearing there meanwhile could be lost (pass --overwrite)")
