@@ -261,12 +261,21 @@ class Explorer:
         raise AssertionError("the UI map stayed unreadable")
 
     def widget(self, name: str) -> list[float]:
-        """Where a panel widget is, once the panel has held still for a few frames."""
+        """Where a panel widget is, once the panel has held it still for a few frames (counted, not
+        timed: a loaded machine may draw one frame in a second, with scroll events still queued)."""
         def steady():
-            first = self.ui()["widgets"].get(name)
-            time.sleep(0.25)
-            return first if first and first == self.ui()["widgets"].get(name) else None
-        return wait_for(steady, 20, f"panel widget {name} to be shown and stay put")
+            first = self.ui()
+            rect = first["widgets"].get(name)
+            if not rect:
+                return None
+            self.frames_pass(3)
+            return rect if rect == self.ui()["widgets"].get(name) else None
+        return wait_for(steady, 60, f"panel widget {name} to be shown and stay put")
+
+    def frames_pass(self, count: int = 2, timeout: float = 60) -> None:
+        """Wait until the explorer has drawn `count` more frames, so that it has seen what was sent."""
+        start = self.ui()["frame"]
+        wait_for(lambda: self.ui()["frame"] >= start + count, timeout, f"{count} frames to be drawn")
 
     def reveal(self, name: str) -> list[float]:
         """Scroll the panel (mouse wheel over it) until the widget is inside it; its rectangle."""
@@ -336,7 +345,7 @@ class Explorer:
 
     def drag(self, start, end, button: int = 1, steps: int = 8, step_s: float = 0.05) -> None:
         self.move_pointer(*start)
-        time.sleep(0.15)  # let a frame see the pointer where the press will be
+        self.frames_pass()  # let a frame see the pointer where the press will be
         self.x.xdotool("mousedown", button)
         for i in range(1, steps + 1):
             f = i / steps
@@ -346,7 +355,7 @@ class Explorer:
 
     def click(self, x: float, y: float) -> None:
         self.move_pointer(x, y)
-        time.sleep(0.15)
+        self.frames_pass()
         self.x.xdotool("click", 1)
 
     def screenshot(self, key: str = "p", timeout: float = 60) -> Path:

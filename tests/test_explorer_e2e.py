@@ -284,13 +284,14 @@ def test_save_open_switch_fractal_and_a_large_screenshot(explorers, tmp_path):
 
 
 def type_into(app, field: str, text: str) -> None:
-    """Click a text field, replace its text by typing; wait until the panel holds all of it (imgui takes
-    typed characters a frame or two apiece, and a frame can be slow)."""
+    """Click a text field, empty it, type; wait until the panel holds all of it (imgui takes typed
+    characters a frame or two apiece, and a frame can be slow)."""
     app.click(*centre(app.reveal(field)))
     wait_for(lambda: app.ui()["typing"], 30, f"{field} to take typed input")
-    app.x.xdotool("key", "ctrl+a", "BackSpace")
-    app.x.xdotool("type", "--delay", "15", text)
     name = field.split(".", 1)[1]
+    app.x.xdotool("key", "ctrl+a", "BackSpace")
+    app.wait(lambda: app.ui()["fields"][name] == "", 60, f"{field} to be emptied")
+    app.x.xdotool("type", "--delay", "15", text)
     app.wait(lambda: app.ui()["fields"][name] == text, 90, f"{field} to hold the typed text")
 
 

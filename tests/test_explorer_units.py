@@ -362,6 +362,15 @@ def test_screenshot_names_are_unique_and_nothing_is_overwritten(tmp_path):
     assert fractalview.load_scene(first) == scene
 
 
+def test_a_dangling_link_keeps_its_screenshot_name(tmp_path):
+    scene, colour, now = scene_of("menger"), np.full((4, 6, 3), 0.5, np.float32), 1_800_000_000.123
+    taken = screenshots.write(tmp_path, colour, scene, now)
+    taken.unlink()
+    taken.symlink_to(tmp_path / "nowhere.png")
+    written = screenshots.write(tmp_path, colour, scene, now)
+    assert written.name.endswith("-123-2.png") and taken.is_symlink() and not (tmp_path / "nowhere.png").exists()
+
+
 def test_screenshot_folder_that_cannot_be_made_is_one_clear_error(tmp_path):
     blocker = tmp_path / "file"
     blocker.write_text("")

@@ -87,7 +87,7 @@ class App(Actions):
         self.camera_distance = math.nan
         self._drawn = None
         self._draft_of = None
-        self._ui_map_written = None
+        self._frames_drawn = 0
         self._open_window()
         self.watcher = hot_reload.ShaderWatcher()
 
@@ -166,9 +166,9 @@ class App(Actions):
 
     def frame(self, now: float, dt: float) -> tuple[float, int]:
         self.backend.process_inputs()
+        imgui.new_frame()  # first: it decides whether the pointer is over the panel (Input.take)
         gathered = self.input.take()
         self._handle_input(gathered, dt)
-        imgui.new_frame()
         intents = self.panel.draw(self)
         imgui.render()
         for intent in intents:
@@ -326,16 +326,14 @@ class App(Actions):
         path = self.settings.ui_map
         if path is None:
             return
-        data = {"window": list(self.window_size), "widgets": self.panel.rects, "scene": self.scene.to_dict(),
-                "phase": self.scheduler.phase, "problems": self.problems(),
+        self._frames_drawn += 1  # in the map, so that a reader can wait for frames rather than for time
+        data = {"frame": self._frames_drawn, "window": list(self.window_size), "widgets": self.panel.rects,
+                "scene": self.scene.to_dict(), "phase": self.scheduler.phase, "problems": self.problems(),
                 "typing": imgui.get_io().want_text_input, "message": self.message,
                 "fields": {"open": self.panel.fields.open_path, "save": self.panel.fields.save_path}}
-        if data == self._ui_map_written:
-            return
         tmp = path.with_name(path.name + ".tmp")
         tmp.write_text(json.dumps(data))
         os.replace(tmp, path)
-        self._ui_map_written = data
 
 
 def _glfw_error() -> str:

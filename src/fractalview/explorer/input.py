@@ -50,6 +50,8 @@ class Input:
     _scroll: float = 0.0
     _look: list[float] = field(default_factory=lambda: [0.0, 0.0])
     _dragging: int | None = None  # the mouse button that started a drag on the fractal
+    _pressed: int | None = None  # a button pressed since the last frame, not yet known to be on the fractal
+    _released: bool = False  # ... and released again before that frame
     _cursor: tuple[float, float] | None = None
 
     def attach(self, window) -> None:
@@ -78,16 +80,21 @@ class Input:
 
     def _cursor_pos(self, window, x, y) -> None:
         imgui.get_io().add_mouse_pos_event(x, y)  # not the backend's: it drops motion when unfocused
-        if self._dragging is not None and self._cursor is not None:
+        if (self._dragging is not None or self._pressed is not None) and self._cursor is not None:
             self._look[0] += x - self._cursor[0]
             self._look[1] += y - self._cursor[1]
         self._cursor = (x, y)
 
     def _button(self, window, button, action, mods) -> None:
+        """Whether a press is on the fractal or on the panel is decided in take(), after imgui has seen
+        this frame's pointer position: its want_capture_mouse still describes the last frame's, and a
+        pointer that moved off the panel and pressed within one slow frame would be taken as the panel's."""
         self.backend.mouse_button_callback(window, button, action, mods)
-        if action == glfw.PRESS and self._dragging is None and not imgui.get_io().want_capture_mouse:
-            if button in (glfw.MOUSE_BUTTON_LEFT, glfw.MOUSE_BUTTON_RIGHT):
-                self._dragging = button  # motion from the last known pointer position counts from now
+        buttons = (glfw.MOUSE_BUTTON_LEFT, glfw.MOUSE_BUTTON_RIGHT)
+        if action == glfw.PRESS and self._dragging is None and self._pressed is None and button in buttons:
+            self._pressed, self._released = button, False  # motion counts from now, if it is ours
+        elif action == glfw.RELEASE and button == self._pressed:
+            self._released = True
         elif action == glfw.RELEASE and button == self._dragging:
             self._dragging = None
 
@@ -103,11 +110,13 @@ class Input:
         imgui.get_io().add_focus_event(bool(focused))
         if not focused:  # keys released while we were not looking would stay held for ever
             self.held.clear()
-            self._dragging = None
+            self._dragging = self._pressed = None
 
     # --- once per frame -----------------------------------------------------------------------------
 
     def take(self) -> FrameInput:
+        """This frame's input; call it after imgui.new_frame(), which settles who has the pointer."""
+        self._settle_press()
         keys = self.held | self._tapped
         if imgui.get_io().want_text_input or any(k in keys for k in (glfw.KEY_LEFT_CONTROL, glfw.KEY_RIGHT_CONTROL)):
             movement = Movement()
@@ -118,6 +127,16 @@ class Input:
         self._tapped, self._presses, self._drops = set(), [], []
         self._scroll, self._look = 0.0, [0.0, 0.0]
         return frame
+
+
+    def _settle_press(self) -> None:
+        if self._pressed is None:
+            return
+        if imgui.get_io().want_capture_mouse:  # the press was the panel's: its motion is not a look
+            self._look = [0.0, 0.0]
+        elif not self._released:
+            self._dragging = self._pressed
+        self._pressed = None
 
 
 def _axis(keys: set[int], table: dict[int, int]) -> float:

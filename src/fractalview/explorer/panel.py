@@ -206,7 +206,7 @@ class Panel:
         imgui.separator_text("Views")
         if self.widgets.button("Reset view (R)", "button.reset_view", "Back to the view the scene opened with"):
             intents.append(("reset_view",))
-        _, self.fields.bookmark_name = imgui.input_text("name##bookmark", self.fields.bookmark_name)
+        self.fields.bookmark_name = self.widgets.text_field("name##bookmark", self.fields.bookmark_name, "field.bookmark")
         imgui.same_line()
         if self.widgets.button("Save view (B)", "button.bookmark"):
             intents.append(("bookmark", self.fields.bookmark_name))
@@ -258,13 +258,11 @@ class Panel:
         if not self._header("Files and screenshots", "files"):
             return
         fields = self.fields
-        _, fields.open_path = imgui.input_text("##open", fields.open_path)
-        self.widgets.record("field.open")
+        fields.open_path = self.widgets.text_field("##open", fields.open_path, "field.open")
         imgui.same_line()
         if self.widgets.button("Open", "button.open", "A .toml scene or a fractalview PNG (or drop one on the window)"):
             intents.append(("open", fields.open_path))
-        _, fields.save_path = imgui.input_text("##save", fields.save_path)
-        self.widgets.record("field.save")
+        fields.save_path = self.widgets.text_field("##save", fields.save_path, "field.save")
         imgui.same_line()
         if self.widgets.button("Save scene", "button.save", "Ctrl+S"):
             intents.append(("save", fields.save_path, fields.overwrite))

@@ -9,6 +9,7 @@ is written at once.
 
 from __future__ import annotations
 
+import os
 import time
 from pathlib import Path
 from typing import Callable
@@ -42,12 +43,12 @@ def write(folder: Path, colour: np.ndarray, scene: Scene, now: float | None = No
     stem = f"{scene.fractal}-{time.strftime('%Y%m%d-%H%M%S', time.localtime(now))}-{int(now * 1000) % 1000:03d}"
     for n in range(1, 1000):
         path = folder / (stem + (f"-{n}" if n > 1 else "") + ".png")
-        if path.exists():
+        if os.path.lexists(path):  # a dangling link holds its name too
             continue
         try:
             return save_png(path, colour, scene)
         except OutputError:
-            if path.exists():  # someone took the name between the check and the write: next one
+            if os.path.lexists(path):  # someone took the name between the check and the write: next one
                 continue
             raise
     raise OutputError(f"{folder}: no free screenshot name for {stem}")

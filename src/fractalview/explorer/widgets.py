@@ -36,6 +36,13 @@ class Widgets:
         pos, size = imgui.get_window_pos(), imgui.get_window_size()
         self.rects[widget_id] = [round(pos.x, 1), round(pos.y, 1), round(size.x, 1), round(size.y, 1)]
 
+    def text_field(self, label: str, text: str, widget_id: str) -> str:
+        """A one-line text field whose text is all selected when it is clicked, so typing replaces it:
+        a path typed into a prefilled field never ends up spliced into the old one."""
+        _, text = imgui.input_text(label, text, imgui.InputTextFlags_.auto_select_all)
+        self.record(widget_id)
+        return text
+
     def param(self, param: Param, value: Any, widget_id: str) -> tuple[bool, Any]:
         """Draw the widget; (changed, new value). The value is returned in the Param's canonical form."""
         label = f"{param.key}##{widget_id}"
