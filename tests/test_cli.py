@@ -41,7 +41,7 @@ def test_existing_output_is_kept_unless_overwrite(tmp_path):
 
 @pytest.mark.parametrize("text, message", [
     ('fractal = "nope"\n', "fractal: unknown fractal 'nope'"),
-    ('fractal = "menger"\n[params]\nsize = 1\n', "[params] size: unknown key"),
+    ('fractal = "menger"\n[params]\nsize = 1\n', "[params] 'size': unknown key"),
     ('fractal = "menger"\n[params]\niterations = "five"\n', "[params] iterations: expected a number"),
     ('fractal = "menger"\n[params]\niterations = 99\n', "[params] iterations: 99 is above the maximum 12"),
     ('fractal = "menger"\n[camera]\nfov = nan\n', "[camera] fov: expected a finite number"),

@@ -77,7 +77,7 @@ def test_nothing_of_the_hybrid_lies_outside_its_bound(hybrid):
 @pytest.mark.parametrize("text, message", [
     ('[hybrid]\nformula = "menger"\n', r"\[hybrid\] formula: expected one of"),
     ('[hybrid]\nformula = "mandelbulb"\nmode = "zigzag"\n', r"\[hybrid\] mode: expected one of alternate, ranges"),
-    ('[hybrid]\nformula = "mandelbulb"\n[hybrid.params]\npowr = 3\n', r"\[hybrid.params\] powr: unknown key"),
+    ('[hybrid]\nformula = "mandelbulb"\n[hybrid.params]\npowr = 3\n', r"\[hybrid.params\] 'powr': unknown key"),
 ])
 def test_bad_hybrid_tables(text, message):
     with pytest.raises(SceneError, match=message):

@@ -23,8 +23,8 @@ def test_omitted_values_take_declared_defaults():
 @pytest.mark.parametrize("text, message", [
     ('fractal = "nope"', r"m.toml: fractal: unknown fractal 'nope' \(known: .*mandelbulb"),
     ('fractal = 3', r"m.toml: fractal: expected the name of a fractal"),
-    ('colour = 1\n' + MINIMAL, r"m.toml: colour: unknown key"),
-    (MINIMAL + '[params]\npowr = 3', r"m.toml: \[params\] powr: unknown key \(known: power"),
+    ('colour = 1\n' + MINIMAL, r"m.toml: 'colour': unknown key"),
+    (MINIMAL + '[params]\npowr = 3', r"m.toml: \[params\] 'powr': unknown key \(known: power"),
     (MINIMAL + '[params]\npower = "8"', r"m.toml: \[params\] power: expected a number"),
     (MINIMAL + '[params]\npower = 99.0', r"m.toml: \[params\] power: 99.0 is above the maximum 16"),
     (MINIMAL + '[params]\npower = nan', r"m.toml: \[params\] power: expected a finite number"),
@@ -35,7 +35,7 @@ def test_omitted_values_take_declared_defaults():
     (MINIMAL + '[camera]\nfov = 180', r"\[camera\] fov: 180.0 is above the maximum 170"),
     (MINIMAL + '[quality]\nnormals = "sobel"', r"\[quality\] normals: expected one of tetra, central"),
     (MINIMAL + '[quality]\nmax_steps = 10.5', r"\[quality\] max_steps: expected a whole number"),
-    (MINIMAL + '[effects]\nbloom = {}', r"\[effects\] bloom: unknown effect"),
+    (MINIMAL + '[effects]\nbloom = {}', r"\[effects\] 'bloom': unknown effect"),
     (MINIMAL + '[effects]\nao = { samples = 0 }', r"\[ao\] samples: 0 is below the minimum 1"),
     (MINIMAL + '[effects]\nao = 3', r"\[effects\] ao: expected a table"),
     (MINIMAL + '[effects]\nsoft_shadows = {}\nhard_shadows = {}', r"cannot be combined with"),
@@ -105,7 +105,7 @@ def test_switching_fractal_takes_its_defaults():
 
 def test_camera_edits_are_checked():
     scene = scene_from_toml(MINIMAL, "m")
-    with pytest.raises(SceneError, match=r"\[camera\] zoom: unknown key"):
+    with pytest.raises(SceneError, match=r"\[camera\] 'zoom': unknown key"):
         scene.with_camera(zoom=2.0)
     with pytest.raises(SceneError, match=r"\[camera\] target: must differ from position"):
         scene.with_camera(target=scene.camera["position"])

@@ -14,13 +14,17 @@ from __future__ import annotations
 
 import math
 import re
+import reprlib
 import shlex
+import sys
 from dataclasses import dataclass, field
 from typing import Any
 
 _PARAM = re.compile(r"^\s*uniform\s+(float|int|bool|vec3)\s+(\w+)\s*;\s*//\s*@param\b(.*)$")
 _OPTION = re.compile(r"^\s*//\s*@option\s+(\w+)\b(.*)$")
 _HEADER = re.compile(r"^\s*//\s*@(fractal|effect|section)\b(.*)$")
+_FLOAT_MAX = sys.float_info.max
+NAME_WIDTH = 60  # characters of a user-supplied name that a message shows; real keys are far shorter
 
 
 class DeclarationError(Exception):
@@ -48,15 +52,15 @@ class Param:
         """Return the value in canonical form (float, int, bool, tuple of 3 floats, str) or raise ValueProblem."""
         if self.type == "bool":
             if not isinstance(value, bool):
-                raise ValueProblem(f"expected true or false, got {_show(value)}")
+                raise ValueProblem(f"expected true or false, got {shown_value(value)}")
             return value
         if self.choices:
             if not isinstance(value, str) or value not in self.choices:
-                raise ValueProblem(f"expected one of {', '.join(self.choices)}, got {_show(value)}")
+                raise ValueProblem(f"expected one of {', '.join(self.choices)}, got {shown_value(value)}")
             return value
         if self.type == "vec3":
             if not isinstance(value, (list, tuple)) or len(value) != 3:
-                raise ValueProblem(f"expected a list of 3 numbers, got {_show(value)}")
+                raise ValueProblem(f"expected a list of 3 numbers, got {shown_value(value)}")
             return tuple(self._number(v, float) for v in value)
         if self.type == "int":
             return self._number(value, int)
@@ -64,17 +68,19 @@ class Param:
 
     def _number(self, value: Any, kind: type) -> Any:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise ValueProblem(f"expected a number, got {_show(value)}")
+            raise ValueProblem(f"expected a number, got {shown_value(value)}")
+        if isinstance(value, int) and abs(value) > _FLOAT_MAX:  # math.isfinite would raise OverflowError
+            raise ValueProblem(f"out of range: {shown_value(value)} is beyond any float (about 1.8e308)")
         if kind is int and isinstance(value, float):
             if not value.is_integer():
-                raise ValueProblem(f"expected a whole number, got {value!r}")
+                raise ValueProblem(f"expected a whole number, got {shown_value(value)}")
         if not math.isfinite(value):
-            raise ValueProblem(f"expected a finite number, got {value!r}")
+            raise ValueProblem(f"expected a finite number, got {shown_value(value)}")
         value = kind(value)
         if self.min is not None and value < self.min:
-            raise ValueProblem(f"{value!r} is below the minimum {_fmt(self.min)}")
+            raise ValueProblem(f"{shown_value(value)} is below the minimum {_fmt(self.min)}")
         if self.max is not None and value > self.max:
-            raise ValueProblem(f"{value!r} is above the maximum {_fmt(self.max)}")
+            raise ValueProblem(f"{shown_value(value)} is above the maximum {_fmt(self.max)}")
         return value
 
     def uniform_value(self, value: Any) -> Any:
@@ -191,6 +197,44 @@ def _fmt(x: float | None) -> str:
     return "" if x is None else (str(int(x)) if float(x).is_integer() and abs(x) < 1e15 else repr(x))
 
 
-def _show(value: Any) -> str:
-    text = repr(value)
+class _BoundedRepr(reprlib.Repr):
+    """repr() for messages: reprlib cuts long strings before repr-ing them and stops at a nesting depth
+    (the builtin repr of a deeply nested list recurses until RecursionError); a huge integer is
+    described, since printing its digits is slow, long, and past 4300 digits refused by int.__repr__."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.maxlevel, self.maxlist, self.maxtuple, self.maxdict, self.maxset = 3, 4, 4, 3, 3
+
+    def repr_int(self, x: int, level: int) -> str:
+        if x.bit_length() <= 100:
+            return repr(x)
+        return f"an integer of about {int(x.bit_length() * math.log10(2)) + 1} digits"
+
+
+_BOUNDED = _BoundedRepr()
+
+
+def _printable(text: str) -> str:
+    """Control and other unprintable characters escaped as repr escapes them, so a message stays one line
+    and nothing a user typed reaches the terminal as an escape sequence."""
+    return text if text.isprintable() else "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
+
+
+def shown_value(value: Any) -> str:
+    """A user-supplied value for a message: bounded, one line, at most 40 characters."""
+    text = _printable(_BOUNDED.repr(value))
     return text if len(text) < 40 else text[:37] + "..."
+
+
+def shown_name(name: Any) -> str:
+    """A user-supplied name (a key, a section, a fractal, effect or formula name) for a message: quoted,
+    with control characters escaped as repr escapes them (a newline in a key cannot forge a second line,
+    nor an escape sequence reach the terminal), and cut to about NAME_WIDTH characters (a 50 MB key is
+    not echoed). Names that are ours (the known ones a message lists) are shown plain."""
+    if not isinstance(name, str):
+        return shown_value(name)
+    head = str.__getitem__(name, slice(0, NAME_WIDTH))
+    while len(repr(head)) > NAME_WIDTH + 2:  # escaping widens it: "\x00" is four characters
+        head = head[:-1]
+    return repr(head) + ("..." if len(head) < len(name) else "")

@@ -9,18 +9,21 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
-from typing import Any, Mapping
+from typing import Any, Iterator, Mapping
 
 from . import catalog
-from .declarations import Param, Unit, ValueProblem
+from .declarations import Param, Unit, ValueProblem, shown_name, shown_value
 
 SHADER_SECTIONS = ("lighting", "colouring", "quality")
 HYBRID = "hybrid"  # an optional section: a second formula chained with the first
 
+# Camera coordinates are bounded so that the camera checks and the renderer's basis (differences, squares,
+# cross products, float32 uniforms) cannot overflow; 1e16 is far past the longest ray (max_distance <= 1e7).
+REACH = 1e16
 CAMERA = Unit("section", "camera", "<engine>", "Where the eye is and what it looks at", params=(
-    Param("position", "vec3", (0.0, 0.0, 3.0), help="Eye position"),
-    Param("target", "vec3", (0.0, 0.0, 0.0), help="Point the eye looks at"),
-    Param("up", "vec3", (0.0, 1.0, 0.0), help="Which way is up on screen"),
+    Param("position", "vec3", (0.0, 0.0, 3.0), -REACH, REACH, help="Eye position"),
+    Param("target", "vec3", (0.0, 0.0, 0.0), -REACH, REACH, help="Point the eye looks at"),
+    Param("up", "vec3", (0.0, 1.0, 0.0), -REACH, REACH, help="Which way is up on screen"),
     Param("fov", "float", 45.0, 1.0, 170.0, help="Vertical field of view, degrees"),
 ))
 
@@ -34,6 +37,45 @@ class SceneError(Exception):
     """A scene that cannot be used, said in one line that names the file and the key."""
 
 
+class ReadOnly(Mapping):
+    """A dict that cannot be changed: a Scene's tables. Not types.MappingProxyType, which cannot be
+    pickled (scenes travel to worker processes); equal to a plain dict with the same items."""
+
+    __slots__ = ("_data",)
+
+    def __init__(self, data: Mapping[str, Any] = ()) -> None:
+        object.__setattr__(self, "_data", dict(data))  # a copy: the caller's dict cannot reach in later
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        raise AttributeError(f"{type(self).__name__} is read-only")
+
+    def __getitem__(self, key: str) -> Any:
+        return self._data[key]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._data)
+
+    def __len__(self) -> int:
+        return len(self._data)
+
+    def __contains__(self, key: object) -> bool:
+        return key in self._data
+
+    def __eq__(self, other: object) -> bool:
+        if isinstance(other, ReadOnly):
+            other = other._data
+        return self._data == other if isinstance(other, Mapping) else NotImplemented
+
+    def __hash__(self) -> int:  # values are canonical (numbers, strings, tuples, ReadOnly): hashable
+        return hash(frozenset(self._data.items()))
+
+    def __reduce__(self) -> tuple:
+        return ReadOnly, (self._data,)
+
+    def __repr__(self) -> str:
+        return f"ReadOnly({self._data!r})"
+
+
 @dataclass(frozen=True)
 class Scene:
     fractal: str
@@ -44,6 +86,17 @@ class Scene:
     effects: Mapping[str, Mapping[str, Any]]
     quality: Mapping[str, Any]
     hybrid: Mapping[str, Any] | None = None  # formula, params (of the second formula), and the section's knobs
+
+    def __post_init__(self) -> None:
+        """Every table stored read-only, however the Scene was built: a Scene is a value (undo, caches and
+        the renderer rely on that), and a changed table would bypass validation."""
+        def freeze(name: str, value: Any) -> None:
+            object.__setattr__(self, name, value)
+        for name in ("params", "camera", "lighting", "colouring", "quality"):
+            freeze(name, ReadOnly(getattr(self, name)))
+        freeze("effects", ReadOnly({name: ReadOnly(values) for name, values in self.effects.items()}))
+        if self.hybrid is not None:
+            freeze("hybrid", ReadOnly({**self.hybrid, "params": ReadOnly(self.hybrid["params"])}))
 
     def to_dict(self) -> dict[str, Any]:
         """Plain data (lists, not tuples) for TOML; scene_from_dict(to_dict()) == self."""
@@ -61,15 +114,20 @@ class Scene:
         }
 
     def edited(self, section: str, key: str, value: Any) -> Scene:
-        """A copy with one value changed, validated like a file would be."""
+        """A copy with one value changed, validated like a file would be. `section` is a table of the file
+        (params, camera, lighting, colouring, quality, hybrid), hybrid.params, or effects (key: an effect,
+        value: its table)."""
         data = self.to_dict()
-        if section == "hybrid.params":
-            data[HYBRID]["params"][key] = value
-        else:
-            data[section][key] = value
+        _edited_table(data, section, key)[key] = value
         return scene_from_dict(data, "<edit>")
 
     def with_effect(self, name: str, on: bool) -> Scene:
+        """A copy with an effect switched on (with its defaults) or off."""
+        known = catalog.effects()
+        if not isinstance(name, str) or name not in known:
+            raise SceneError(f"<edit>: [effects] {shown_name(name)}: unknown effect (known: {', '.join(known)})")
+        if on not in (True, False):  # so 1, 0 and numpy's bools pass; a string such as "off" does not
+            raise SceneError(f"<edit>: [effects] {name}: expected true or false to switch it, got {shown_value(on)}")
         data = self.to_dict()
         if on:
             data["effects"].setdefault(name, {})
@@ -92,6 +150,23 @@ class Scene:
         return replace(self, camera=camera)
 
 
+EDITABLE = ("params", "camera") + SHADER_SECTIONS + ("effects", HYBRID, f"{HYBRID}.params")
+
+
+def _edited_table(data: dict[str, Any], section: Any, key: Any) -> dict[str, Any]:
+    """The plain table of to_dict() that Scene.edited writes `key` into; a SceneError for a misuse, where
+    indexing would raise KeyError or TypeError."""
+    if section == "fractal":
+        raise SceneError("<edit>: fractal: not a table; Scene.with_fractal changes the fractal")
+    if not isinstance(section, str) or section not in EDITABLE:
+        raise SceneError(f"<edit>: {shown_name(section)}: unknown section (known: {', '.join(EDITABLE)})")
+    if not isinstance(key, str):
+        raise SceneError(f"<edit>: [{section}] {shown_name(key)}: expected a key (a string)")
+    if section.startswith(HYBRID) and HYBRID not in data:
+        raise SceneError(f"<edit>: [{section}]: this scene has no hybrid (a file adds one with a [hybrid] table)")
+    return data[HYBRID]["params"] if section == f"{HYBRID}.params" else data[section]
+
+
 def section_params(name: str) -> tuple[Param, ...]:
     """The parameters of an always-present section: camera, lighting, colouring, quality."""
     if name == "camera":
@@ -102,13 +177,16 @@ def section_params(name: str) -> tuple[Param, ...]:
 
 def scene_from_dict(data: Mapping[str, Any], source: str) -> Scene:
     """Validate plain data (as read from TOML) into a Scene; omitted values take their declared defaults."""
+    source = _shown_source(source)
+    if not isinstance(data, Mapping):
+        raise SceneError(f"{source}: expected a table (fractal = ..., [params], ...), got {shown_value(data)}")
     _no_unknown(data, ("fractal", "params", "camera", "effects", HYBRID) + SHADER_SECTIONS, source, "")
     name = data.get("fractal")
     fractals = catalog.fractals()
     if not isinstance(name, str):
         raise SceneError(f"{source}: fractal: expected the name of a fractal ({', '.join(fractals)})")
     if name not in fractals:
-        raise SceneError(f"{source}: fractal: unknown fractal {name!r} (known: {', '.join(fractals)})")
+        raise SceneError(f"{source}: fractal: unknown fractal {shown_name(name)} (known: {', '.join(fractals)})")
     tables = {"params": _table(data, "params", fractals[name].params, source)}
     for section in ("camera",) + SHADER_SECTIONS:
         tables[section] = _table(data, section, section_params(section), source)
@@ -122,6 +200,13 @@ def scene_from_dict(data: Mapping[str, Any], source: str) -> Scene:
     return Scene(fractal=name, effects=_effects(data.get("effects", {}), source), hybrid=hybrid, **tables)
 
 
+def _shown_source(source: Any) -> str:
+    """The file (or "<edit>") that starts a message: as given, unless a hostile file name would break
+    the message's one line or fill the screen."""
+    text = str(source)
+    return text if text.isprintable() and len(text) <= 300 else shown_name(text)
+
+
 def _hybrid(given: Any, first: str, quality: Mapping[str, Any], source: str) -> dict[str, Any]:
     """[hybrid]: formula = the second fractal, params = its parameters, and the hybrid section's knobs."""
     if not isinstance(given, Mapping):
@@ -130,9 +215,12 @@ def _hybrid(given: Any, first: str, quality: Mapping[str, Any], source: str) -> 
     capable = [f for f, unit in fractals.items() if unit.attrs.get("hybrid") == "true"]
     formula = given.get("formula")
     if formula not in capable:
-        raise SceneError(f"{source}: [hybrid] formula: expected one of {', '.join(capable)}, got {formula!r}")
+        raise SceneError(f"{source}: [hybrid] formula: expected one of {', '.join(capable)}, got {shown_name(formula)}")
     if first not in capable:
         raise SceneError(f"{source}: [hybrid]: {first} cannot take part in a hybrid (those that can: {', '.join(capable)})")
+    if formula == first:  # both slots would set the same uniforms: [hybrid.params] would overwrite [params]
+        raise SceneError(f"{source}: [hybrid] formula: {shown_name(formula)} is also the first formula; a hybrid "
+                         "needs two different formulas (slots do not have their own parameters yet)")
     if quality["precision"] != "float":
         raise SceneError(f"{source}: [quality] precision: hybrids run in float only")
     rest = {k: v for k, v in given.items() if k not in ("formula", "params")}
@@ -144,7 +232,7 @@ def _hybrid(given: Any, first: str, quality: Mapping[str, Any], source: str) -> 
 def _table(data: Mapping[str, Any], section: str, params: tuple[Param, ...], source: str) -> dict[str, Any]:
     given = data.get(section, {})
     if not isinstance(given, Mapping):
-        raise SceneError(f"{source}: [{section}]: expected a table, got {type(given).__name__}")
+        raise SceneError(f"{source}: [{section}]: expected a table, got {shown_value(given)}")
     _no_unknown(given, tuple(p.key for p in params), source, section)
     return {p.key: _check(p, given[p.key], source, section, p.key) if p.key in given else p.default
             for p in params}
@@ -157,7 +245,7 @@ def _effects(given: Any, source: str) -> dict[str, dict[str, Any]]:
     out = {}
     for name, values in given.items():
         if name not in known:
-            raise SceneError(f"{source}: [effects] {name}: unknown effect (known: {', '.join(known)})")
+            raise SceneError(f"{source}: [effects] {shown_name(name)}: unknown effect (known: {', '.join(known)})")
         if values is True:
             values = {}
         if values is False:
@@ -182,7 +270,7 @@ def _check(param: Param, value: Any, source: str, section: str, key: str) -> Any
 def _no_unknown(given: Mapping[str, Any], known: tuple[str, ...], source: str, section: str) -> None:
     for key in given:
         if key not in known:
-            where = f"[{section}] {key}" if section else key
+            where = f"[{section}] {shown_name(key)}" if section else shown_name(key)
             raise SceneError(f"{source}: {where}: unknown key (known: {', '.join(known)})")
 
 
