@@ -426,6 +426,18 @@ def test_unusable_bookmarks_file_is_reported_not_fatal(tmp_path):
     assert "bookmarks not saved" in blocked.problem and len(blocked.items) == 1
 
 
+@pytest.mark.parametrize("content", [b"\x80\x81 not text", b'[[bookmark]]\nname = "a"\nfractal = "menger"\n'
+                                     b'camera = { position = [1, 2, 3], target = [1, 2, 3] }\n',
+                                     b"bookmark = 3\n", b"bookmark = " + b"[" * 3000 + b"]" * 3000])
+def test_a_bookmarks_file_that_cannot_be_read_is_never_written_over(tmp_path, content):
+    path = tmp_path / "bookmarks.toml"
+    path.write_bytes(content)
+    marks = bookmarks_module.Bookmarks(path)
+    assert "bookmarks not read" in marks.problem and "\n" not in marks.problem and marks.items == []
+    marks.add("mine", "menger", scene_of("menger").camera)  # this session's views live in memory
+    assert path.read_bytes() == content and [m.name for m in marks.items] == ["mine"]
+
+
 def test_settings_from_the_environment(tmp_path):
     s = settings.from_environment({"FRACTALVIEW_SCREENSHOTS": str(tmp_path), "FRACTALVIEW_WINDOW": "640x400",
                                    "FRACTALVIEW_BUDGET_MS": "80", "FRACTALVIEW_SAMPLES": "2",

@@ -145,9 +145,15 @@ class Scene:
     def with_camera(self, **values: Any) -> Scene:
         """A copy with camera values changed, checked like a file's [camera] table."""
         _no_unknown(values, tuple(p.key for p in CAMERA.params), "<edit>", "camera")
-        camera = {**self.camera, **{k: _check(CAMERA.param(k), v, "<edit>", "camera", k) for k, v in values.items()}}
-        _check_camera(camera, "<edit>")
-        return replace(self, camera=camera)
+        return replace(self, camera=checked_camera({**self.camera, **values}, "<edit>"))
+
+
+def checked_camera(values: Any, source: str) -> dict[str, Any]:
+    """A camera table (a scene's, a bookmark's) checked key by key and as a whole; omitted keys take
+    their defaults."""
+    camera = _table({"camera": values}, "camera", CAMERA.params, source)
+    _check_camera(camera, source)
+    return camera
 
 
 EDITABLE = ("params", "camera") + SHADER_SECTIONS + ("effects", HYBRID, f"{HYBRID}.params")

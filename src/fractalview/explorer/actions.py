@@ -47,7 +47,10 @@ class Actions:
             else:
                 camera = controller.zoom(camera, gathered.scroll)
         if camera is not self.scene.camera and camera != dict(self.scene.camera):
-            self._set_camera(camera)
+            try:
+                self._set_camera(camera)
+            except SceneError as exc:  # flown past the camera's declared range: stay where it was
+                self.message = f"cannot go there: {exc}"
         self._update_distance()
 
     def _shortcut(self, press) -> None:
@@ -141,7 +144,7 @@ class Actions:
         path = path.strip()
         if not path:
             raise SceneError("open: type the path of a .toml scene or a fractalview PNG first")
-        scene = load_scene(Path(path).expanduser())  # a SceneError leaves the current scene in place
+        scene = load_scene(user_path(path))  # a SceneError leaves the current scene in place
         self.scene, self.source = scene, path
         self.home_camera = dict(scene.camera)
         self.undo.push(scene)
@@ -152,7 +155,7 @@ class Actions:
     def _save(self, path: str, overwrite: bool) -> None:
         if not path.strip():
             raise OutputError("save: type a file name for the scene first")
-        written = save_scene(self.scene, Path(path.strip()).expanduser(), overwrite=overwrite)
+        written = save_scene(self.scene, user_path(path), overwrite=overwrite)
         self.load_problem, self.message = "", f"saved the scene to {written}"
 
     def _screenshot(self, scale: int) -> None:
@@ -186,6 +189,14 @@ class Actions:
             self.scene = scene
             self.programs.invalidate()
             self.message = f"reloaded {', '.join(p.name for p in paths)}"
+
+
+def user_path(text: str) -> Path:
+    """A path typed into the panel or dropped on the window; ~ expands where it names a home."""
+    try:
+        return Path(text.strip()).expanduser()
+    except RuntimeError:  # ~someone who has no home here: the name as typed
+        return Path(text.strip())
 
 
 def save_path(scene: Scene, source: str | None) -> str:

@@ -2,7 +2,8 @@
 
 The file is $FRACTALVIEW_BOOKMARKS, else $XDG_DATA_HOME/fractalview/bookmarks.toml
 (~/.local/share/fractalview/bookmarks.toml). A file that cannot be read or written costs the bookmarks
-their persistence, never the session: the problem is reported and the list lives in memory.
+their persistence, never the session: the problem is reported and the list lives in memory. A file
+that is there but cannot be read is never written over: it may hold views worth more than this session's.
 """
 
 from __future__ import annotations
@@ -14,11 +15,12 @@ from typing import Any, Mapping
 
 import tomli_w
 
+from ..declarations import shown_name
 from ..files import write_atomically
-from ..scene import CAMERA
-from ..declarations import ValueProblem
+from ..scene import CAMERA, SceneError, checked_camera
 
 CAMERA_KEYS = tuple(p.key for p in CAMERA.params)
+LARGEST_FILE = 1 << 20  # bytes; a thousand views take about 200 kB
 
 
 @dataclass(frozen=True)
@@ -65,12 +67,11 @@ class Bookmarks:
         if self.path is None or not self.path.exists():
             return
         try:
-            data = tomllib.loads(self.path.read_text())
-            for entry in data.get("bookmark", []):
-                camera = {p.key: p.check(entry["camera"][p.key]) for p in CAMERA.params}
-                self.items.append(Bookmark(str(entry["name"]), str(entry["fractal"]), camera))
-        except (OSError, tomllib.TOMLDecodeError, KeyError, TypeError, ValueProblem) as exc:
-            self.problem = f"{self.path}: bookmarks not read ({exc})"
+            self.items = _read(self.path)
+        except (OSError, SceneError) as exc:
+            self.problem = f"{self.path}: bookmarks not read ({getattr(exc, 'strerror', None) or exc}); " \
+                           "the file is left as it is"
+            self.path = None  # kept in memory only, so that the file is not written over
 
     def _save(self) -> None:
         if self.path is None:
@@ -82,3 +83,33 @@ class Bookmarks:
             self.problem = ""
         except Exception as exc:  # an unwritable file must not end the session
             self.problem = f"{self.path}: bookmarks not saved ({exc})"
+
+
+def _read(path: Path) -> list[Bookmark]:
+    """The bookmarks in a file, or a SceneError in one line for the first thing wrong with it."""
+    with open(path, "rb") as handle:
+        raw = handle.read(LARGEST_FILE + 1)
+    if len(raw) > LARGEST_FILE:
+        raise SceneError(f"larger than {LARGEST_FILE >> 20} MB")
+    try:
+        data = tomllib.loads(raw.decode("utf-8"))
+    except UnicodeDecodeError:
+        raise SceneError("not UTF-8 text") from None
+    except (tomllib.TOMLDecodeError, RecursionError, ValueError) as exc:
+        raise SceneError(f"malformed TOML: {str(exc).splitlines()[0][:200]}") from None
+    entries = data.get("bookmark", [])
+    if not isinstance(entries, list):
+        raise SceneError("bookmark: expected an array of tables ([[bookmark]])")
+    marks = []
+    for n, entry in enumerate(entries, start=1):
+        where = f"bookmark {n}"
+        if not isinstance(entry, dict):
+            raise SceneError(f"{where}: expected a table")
+        name, fractal = entry.get("name"), entry.get("fractal")
+        if not isinstance(name, str) or not name.isprintable() or not 0 < len(name) <= 200:
+            raise SceneError(f"{where}: name: expected a line of text, got {shown_name(name)}")
+        if not isinstance(fractal, str):
+            raise SceneError(f"{where}: fractal: expected a fractal's name, got {shown_name(fractal)}")
+        marks.append(Bookmark(name, fractal, checked_camera(entry.get("camera", {}), where)))
+    return marks
+

@@ -16,6 +16,7 @@ import os
 from dataclasses import dataclass
 from pathlib import Path
 
+from ..declarations import shown_value
 from ..scene import SceneError
 
 
@@ -49,9 +50,9 @@ def _size(text: str) -> tuple[int, int]:
     try:
         w, h = (int(v) for v in text.lower().split("x"))
     except ValueError:
-        raise SceneError(f"FRACTALVIEW_WINDOW: expected WIDTHxHEIGHT like 1280x720, got {text!r}") from None
+        raise SceneError(f"FRACTALVIEW_WINDOW: expected WIDTHxHEIGHT like 1280x720, got {shown_value(text)}") from None
     if not (64 <= w <= 16384 and 64 <= h <= 16384):
-        raise SceneError(f"FRACTALVIEW_WINDOW: size must be between 64x64 and 16384x16384, got {text!r}")
+        raise SceneError(f"FRACTALVIEW_WINDOW: size must be between 64x64 and 16384x16384, got {shown_value(text)}")
     return w, h
 
 
@@ -62,7 +63,7 @@ def _number(env, name: str, default: float, lo: float, hi: float) -> float:
     try:
         value = float(text)
     except ValueError:
-        raise SceneError(f"{name}: expected a number, got {text!r}") from None
+        raise SceneError(f"{name}: expected a number, got {shown_value(text)}") from None
     if not lo <= value <= hi:
-        raise SceneError(f"{name}: expected {lo:g}..{hi:g}, got {text!r}")
+        raise SceneError(f"{name}: expected {lo:g}..{hi:g}, got {shown_value(text)}")
     return value
