@@ -207,3 +207,13 @@ def test_bare_name_writes_in_the_current_folder(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     write_atomically("out.png", b"data")
     assert (tmp_path / "out.png").read_bytes() == b"data" and leftovers(tmp_path) == []
+
+
+def test_a_hostile_name_is_refused_or_shown_on_one_line(tmp_path):
+    with pytest.raises(OutputError, match="NUL") as nul:
+        write_atomically(tmp_path / "a\0b.png", b"x")
+    missing = tmp_path / "no\nsuch\x1b[2J" / "out.png"
+    with pytest.raises(OutputError, match="does not exist") as escaped:
+        write_atomically(missing, b"x")
+    for exc in (nul, escaped):
+        assert str(exc.value).isprintable(), str(exc.value)

@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from fractalview import catalog
-from fractalview.declarations import NAME_WIDTH, Param, ValueProblem, shown_name
+from fractalview.declarations import Param, ValueProblem
+from fractalview.messages import NAME_WIDTH, shown_name
 from fractalview.paths import scenes_dir
 from fractalview.scene import SceneError, scene_from_dict
 from fractalview.scene_io import load_scene, scene_from_toml, scene_to_toml

@@ -17,6 +17,8 @@ import secrets
 import stat
 from pathlib import Path
 
+from .messages import shown_source
+
 TMP_STEM = 40  # characters of the output's name kept in the temporary one, so any valid name stays writable
 NO_HARD_LINKS = {errno.EPERM, errno.EOPNOTSUPP, errno.ENOTSUP, errno.EMLINK, errno.EXDEV, errno.ENOSYS}
 AT_FDCWD = -100
@@ -44,19 +46,21 @@ def write_atomically(path: str | os.PathLike, data: bytes, overwrite: bool = Fal
     except BaseException as exc:  # KeyboardInterrupt and SystemExit too: never leave a temporary behind
         tmp.unlink(missing_ok=True)
         if isinstance(exc, OSError):
-            raise OutputError(f"{path}: cannot write: {exc.strerror}") from None
+            raise OutputError(f"{shown_source(path)}: cannot write: {exc.strerror}") from None
         raise
     return path
 
 
 def _checked_folder(path: Path, overwrite: bool) -> Path:
     """Fail early with a clear message; the publishing step checks for an existing file again, for real."""
+    if "\0" in str(path):  # the system calls would raise ValueError: no file can have such a name
+        raise OutputError(f"{shown_source(path)}: a file name cannot hold a NUL character")
     if path.is_dir():
-        raise OutputError(f"{path}: is a folder, not a file name")
+        raise OutputError(f"{shown_source(path)}: is a folder, not a file name")
     if not overwrite and os.path.lexists(path):  # a dangling symlink counts: writing would go where it points
         raise _exists(path)
     if not path.parent.is_dir():
-        raise OutputError(f"{path}: folder {path.parent} does not exist")
+        raise OutputError(f"{shown_source(path)}: folder {shown_source(path.parent)} does not exist")
     return path.parent
 
 
@@ -71,8 +75,8 @@ def _create_temporary(path: Path, folder: Path) -> tuple[int, Path]:
         except FileExistsError:
             continue  # another writer drew the same token: draw again
         except OSError as exc:
-            raise OutputError(f"{path}: cannot write in {folder}: {exc.strerror}") from None
-    raise OutputError(f"{path}: cannot write in {folder}: no free temporary name")
+            raise OutputError(f"{shown_source(path)}: cannot write in {shown_source(folder)}: {exc.strerror}") from None
+    raise OutputError(f"{shown_source(path)}: cannot write in {shown_source(folder)}: no free temporary name")
 
 
 def _keep_mode(path: Path, tmp: Path) -> None:
@@ -125,9 +129,9 @@ def _renameat2():
 
 
 def _exists(path: Path) -> OutputError:
-    return OutputError(f"{path}: already exists (pass --overwrite to replace it)")
+    return OutputError(f"{shown_source(path)}: already exists (pass --overwrite to replace it)")
 
 
 def _cannot_refuse(path: Path) -> OutputError:
-    return OutputError(f"{path}: cannot write: this filesystem can neither hard-link nor rename without "
+    return OutputError(f"{shown_source(path)}: cannot write: this filesystem can neither hard-link nor rename without "
                        "replacing, so a file appearing there meanwhile could be lost (pass --overwrite)")

@@ -12,7 +12,8 @@ from dataclasses import dataclass, replace
 from typing import Any, Iterator, Mapping
 
 from . import catalog
-from .declarations import Param, Unit, ValueProblem, shown_name, shown_value
+from .declarations import Param, Unit, ValueProblem
+from .messages import shown_name, shown_source, shown_value
 
 SHADER_SECTIONS = ("lighting", "colouring", "quality")
 HYBRID = "hybrid"  # an optional section: a second formula chained with the first
@@ -183,7 +184,7 @@ def section_params(name: str) -> tuple[Param, ...]:
 
 def scene_from_dict(data: Mapping[str, Any], source: str) -> Scene:
     """Validate plain data (as read from TOML) into a Scene; omitted values take their declared defaults."""
-    source = _shown_source(source)
+    source = shown_source(source)
     if not isinstance(data, Mapping):
         raise SceneError(f"{source}: expected a table (fractal = ..., [params], ...), got {shown_value(data)}")
     _no_unknown(data, ("fractal", "params", "camera", "effects", HYBRID) + SHADER_SECTIONS, source, "")
@@ -204,13 +205,6 @@ def scene_from_dict(data: Mapping[str, Any], source: str) -> Scene:
                          f"(fractals that have one: {', '.join(able) or 'none'})")
     hybrid = _hybrid(data[HYBRID], name, tables["quality"], source) if HYBRID in data else None
     return Scene(fractal=name, effects=_effects(data.get("effects", {}), source), hybrid=hybrid, **tables)
-
-
-def _shown_source(source: Any) -> str:
-    """The file (or "<edit>") that starts a message: as given, unless a hostile file name would break
-    the message's one line or fill the screen."""
-    text = str(source)
-    return text if text.isprintable() and len(text) <= 300 else shown_name(text)
 
 
 def _hybrid(given: Any, first: str, quality: Mapping[str, Any], source: str) -> dict[str, Any]:

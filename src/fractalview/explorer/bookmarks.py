@@ -15,7 +15,7 @@ from typing import Any, Mapping
 
 import tomli_w
 
-from ..declarations import shown_name
+from ..messages import shown_name
 from ..files import write_atomically
 from ..scene import CAMERA, SceneError, checked_camera
 

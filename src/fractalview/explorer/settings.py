@@ -16,7 +16,7 @@ import os
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..declarations import shown_value
+from ..messages import shown_value
 from ..scene import SceneError
 
 
