@@ -81,3 +81,23 @@ def test_line_marker_after_skipped_block():
 def test_malformed_directives(src, message):
     with pytest.raises(PreprocessError, match=message):
         compose(src, "r", loader({}))
+
+
+def test_include_as_renames_the_files_own_names_once_per_prefix():
+    files = {"shapes/box.glsl": '#include "core/h.glsl"\nuniform float box_size; // box_size\n'
+                                "float box_de(vec3 p) { return fBox(p, vec3(box_size)); }",
+             "core/h.glsl": "float fBox(vec3 p, vec3 b);"}
+    root = '#version 330 core\n#include "shapes/box.glsl" as o1\n#include "shapes/box.glsl" as o2\n' \
+           '#include "shapes/box.glsl" as o1\n#include "shapes/box.glsl"\n'
+    out = compose(root, "<root>", loader(files)).source
+    assert out.count("float fBox(vec3 p, vec3 b);") == 1  # its own includes stay include-once
+    for prefix in ("o1", "o2", "box"):
+        assert out.count(f"uniform float {prefix}_size;") == 1
+        assert f"float {prefix}_de(vec3 p) {{ return fBox(p, vec3({prefix}_size)); }}" in out
+    assert "mybox_size" not in out
+
+
+def test_include_as_leaves_other_names_alone():
+    files = {"ops/union.glsl": "vec2 union_op(float a, float b) { return vec2(min(a, b), b < a); } // reunion_x"}
+    out = compose('#version 330 core\n#include "ops/union.glsl" as o4op\n', "<root>", loader(files)).source
+    assert "vec2 o4op_op(float a, float b)" in out and "reunion_x" in out

@@ -7,6 +7,10 @@ text at all). Expression conditionals (#if, #elif) are refused: every switch her
 Each file gets a number N; a `#line` marker is written wherever the output stops following its input
 line by line, so a driver message about a line maps back to file N, line L (see LINE_BASE).
 A file is spliced in at most once (include-once), so shared helpers may be included from anywhere.
+
+`#include "shapes/box.glsl" as o3` splices a file once more under another name: every identifier that
+starts with the file's stem and an underscore (box_size, box_de) starts with o3_ instead. That is how one
+shape, fractal or operator file serves several objects of a scene, each with its own uniforms.
 """
 
 from __future__ import annotations
@@ -16,7 +20,7 @@ from dataclasses import dataclass
 from typing import Callable, Mapping
 
 _DIRECTIVE = re.compile(r"^\s*#\s*(\w+)\s*(.*?)\s*$")
-_INCLUDE_ARG = re.compile(r'^"([^"]+)"$')
+_INCLUDE_ARG = re.compile(r'^"([^"]+)"(?:\s+as\s+([A-Za-z_]\w*))?$')
 
 # Some drivers (Mesa) report every message as source string 0, ignoring #line's second number; so the
 # line number itself carries the file too: #line N*LINE_BASE+L N marks line L of file N.
@@ -62,7 +66,7 @@ class _State:
         self.defined = set(defines)
         self.injected = defines
         self.files: list[str] = []
-        self.included: set[str] = set()
+        self.included: set[tuple[str, str | None]] = set()  # (file, the prefix it was renamed to)
         self.out: list[str] = []
         self.version_seen = False
         self.next_pos: tuple[int, int] | None = (0, 1)  # (file, line) the driver expects next
@@ -73,10 +77,13 @@ class _State:
         self.out.append(text + "\n")
         self.next_pos = (file_no, line_no + 1)
 
-    def expand(self, text: str, name: str, stack: tuple[str, ...]) -> None:
+    def expand(self, text: str, name: str, stack: tuple[str, ...], rename: str | None = None) -> None:
         file_no = len(self.files)
         self.files.append(name)
-        self.included.add(name)
+        self.included.add((name, rename))
+        if rename is not None:
+            stem = name.rsplit("/", 1)[-1].split(".", 1)[0]
+            text = re.sub(rf"\b{re.escape(stem)}_(?=\w)", f"{rename}_", text)
         conditions: list[list[bool]] = []  # [active, else_seen] per open #ifdef
 
         def active() -> bool:
@@ -118,18 +125,19 @@ class _State:
             if directive == "include":
                 inc = _INCLUDE_ARG.match(arg)
                 if not inc:
-                    raise PreprocessError(f'{where}: #include needs a quoted path, like #include "core/x.glsl"')
-                target = inc.group(1)
+                    raise PreprocessError(f'{where}: #include needs a quoted path, like #include "core/x.glsl"'
+                                          ' (or "shapes/x.glsl" as NAME)')
+                target, rename = inc.group(1), inc.group(2)
                 if target in stack or target == name:
                     chain = " -> ".join(stack + (name, target))
                     raise PreprocessError(f"{where}: include cycle: {chain}")
-                if target in self.included:
+                if (target, rename) in self.included:
                     continue
                 try:
                     body = self.load(target)
                 except FileNotFoundError:
                     raise PreprocessError(f"{where}: cannot find included file {target!r}") from None
-                self.expand(body, target, stack + (name,))
+                self.expand(body, target, stack + (name,), rename)
                 continue
             if directive == "define":
                 self.defined.add(arg.split("(")[0].split()[0] if arg else arg)
