@@ -12,8 +12,9 @@ from dataclasses import dataclass, replace
 from typing import Any, Iterator, Mapping
 
 from . import catalog
-from .declarations import Param, Unit, ValueProblem
+from .declarations import Param, Unit
 from .messages import shown_name, shown_source, shown_value
+from .tables import ReadOnly, SceneError, check as _check, no_unknown as _no_unknown, table as _table
 
 SHADER_SECTIONS = ("lighting", "colouring", "quality")
 HYBRID = "hybrid"  # an optional section: a second formula chained with the first
@@ -32,49 +33,6 @@ CAMERA = Unit("section", "camera", "<engine>", "Where the eye is and what it loo
 RENDER_SETTINGS = (
     Param("aa", "int", 1, 1, 256, help="Jittered samples per pixel, averaged"),
 )
-
-
-class SceneError(Exception):
-    """A scene that cannot be used, said in one line that names the file and the key."""
-
-
-class ReadOnly(Mapping):
-    """A dict that cannot be changed: a Scene's tables. Not types.MappingProxyType, which cannot be
-    pickled (scenes travel to worker processes); equal to a plain dict with the same items."""
-
-    __slots__ = ("_data",)
-
-    def __init__(self, data: Mapping[str, Any] = ()) -> None:
-        object.__setattr__(self, "_data", dict(data))  # a copy: the caller's dict cannot reach in later
-
-    def __setattr__(self, name: str, value: Any) -> None:
-        raise AttributeError(f"{type(self).__name__} is read-only")
-
-    def __getitem__(self, key: str) -> Any:
-        return self._data[key]
-
-    def __iter__(self) -> Iterator[str]:
-        return iter(self._data)
-
-    def __len__(self) -> int:
-        return len(self._data)
-
-    def __contains__(self, key: object) -> bool:
-        return key in self._data
-
-    def __eq__(self, other: object) -> bool:
-        if isinstance(other, ReadOnly):
-            other = other._data
-        return self._data == other if isinstance(other, Mapping) else NotImplemented
-
-    def __hash__(self) -> int:  # values are canonical (numbers, strings, tuples, ReadOnly): hashable
-        return hash(frozenset(self._data.items()))
-
-    def __reduce__(self) -> tuple:
-        return ReadOnly, (self._data,)
-
-    def __repr__(self) -> str:
-        return f"ReadOnly({self._data!r})"
 
 
 @dataclass(frozen=True)
@@ -229,15 +187,6 @@ def _hybrid(given: Any, first: str, quality: Mapping[str, Any], source: str) -> 
     return {"formula": formula, "params": params, **table}
 
 
-def _table(data: Mapping[str, Any], section: str, params: tuple[Param, ...], source: str) -> dict[str, Any]:
-    given = data.get(section, {})
-    if not isinstance(given, Mapping):
-        raise SceneError(f"{source}: [{section}]: expected a table, got {shown_value(given)}")
-    _no_unknown(given, tuple(p.key for p in params), source, section)
-    return {p.key: _check(p, given[p.key], source, section, p.key) if p.key in given else p.default
-            for p in params}
-
-
 def _effects(given: Any, source: str) -> dict[str, dict[str, Any]]:
     if not isinstance(given, Mapping):
         raise SceneError(f"{source}: [effects]: expected a table of effects")
@@ -258,20 +207,6 @@ def _effects(given: Any, source: str) -> dict[str, dict[str, Any]]:
         if clash:
             raise SceneError(f"{source}: [effects] {name}: cannot be combined with {clash[0]}; choose one")
     return out
-
-
-def _check(param: Param, value: Any, source: str, section: str, key: str) -> Any:
-    try:
-        return param.check(value)
-    except ValueProblem as exc:
-        raise SceneError(f"{source}: [{section}] {key}: {exc}") from None
-
-
-def _no_unknown(given: Mapping[str, Any], known: tuple[str, ...], source: str, section: str) -> None:
-    for key in given:
-        if key not in known:
-            where = f"[{section}] {shown_name(key)}" if section else shown_name(key)
-            raise SceneError(f"{source}: {where}: unknown key (known: {', '.join(known)})")
 
 
 def _check_camera(camera: Mapping[str, Any], source: str) -> None:
