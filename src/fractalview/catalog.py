@@ -1,8 +1,9 @@
-"""What the shader library offers, read from its files: fractals, effects and engine sections.
+"""What the shader library offers, read from its files: fractals, effects and engine sections, and the
+nodes of a scene of objects (shapes, operators, deformations, domain operations).
 
-The fractal list is the listing of shaders/fractals/*.glsl and the effect list that of
-shaders/effects/*.glsl; engine sections (lighting, colouring, quality) are core files with an
-@section header. Nothing here names a fractal or an effect.
+Each list is a folder's listing (shaders/fractals/*.glsl, shaders/shapes/*.glsl, ...); engine sections
+(lighting, colouring, quality) are core files with an @section header. Nothing here names a fractal, a
+shape or an effect.
 """
 
 from __future__ import annotations
@@ -30,6 +31,17 @@ def effects() -> dict[str, Unit]:
     return _units("effects", "effect")
 
 
+# The folder and header of each kind of scene node.
+NODE_KINDS = {"shape": "shapes", "operator": "operators", "deform": "deform", "domain": "domain"}
+
+
+@cache
+def nodes(kind: str) -> dict[str, Unit]:
+    """The shapes, operators, deformations or domain operations: `kind` is a key of NODE_KINDS."""
+    folder = shaders_dir() / NODE_KINDS[kind]
+    return _units(NODE_KINDS[kind], kind) if folder.is_dir() else {}
+
+
 @cache
 def sections() -> dict[str, Unit]:
     found = {}
@@ -45,7 +57,7 @@ def sections() -> dict[str, Unit]:
 
 def reload() -> None:
     """Forget what was read, after shader files changed on disk (hot reload)."""
-    for fn in (fractals, effects, sections):
+    for fn in (fractals, effects, sections, nodes):
         fn.cache_clear()
     from .shader_build import forget_composed  # composed sources too
 
