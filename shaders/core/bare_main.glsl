@@ -6,6 +6,6 @@ void main() {
     vec3 rd = camera_direction(gl_FragCoord.xy + u_tile_origin + u_jitter);
     Hit h = march(u_cam_pos, rd);
     vec3 colour = sky(rd);
-    if (h.hit) colour = shade(colouring_base, surface_normal(h.p, h.t, rd), -rd, 1.0, 1.0);
+    if (h.hit) colour = shade(colouring_base, lighting_specular, surface_normal(h.p, h.t, rd), -rd, 1.0, 1.0);
     out_colour = vec4(encode_srgb(colour), 1.0);
 }

@@ -3,8 +3,22 @@ uniform vec3 colouring_base;   // @param min=0 max=1 default=0.85,0.55,0.3 "Surf
 uniform vec3 colouring_accent; // @param min=0 max=1 default=0.2,0.45,0.8 "Second colour of the palette"
 uniform float colouring_cycles; // @param min=0 max=16 default=1 "How often the palette repeats over the colouring value"
 
+// A surface's colours. One-fractal scenes use [colouring] (and the lighting's specular); in a scene of
+// objects each object has its own, blended where a smooth operator joins two (lighting.glsl: material_at).
+struct Material {
+    vec3 base;
+    vec3 accent;
+    float specular;
+};
+
+Material g_material; // the material at this pixel's hit, set by main() before any colouring runs
+
+Material mix_material(Material a, Material b, float t) {
+    return Material(mix(a.base, b.base, t), mix(a.accent, b.accent, t), mix(a.specular, b.specular, t));
+}
+
 // Palette lookup for a colouring value x (any real): a cosine ramp base -> accent -> base.
 vec3 palette(float x) {
     float w = 0.5 - 0.5 * cos(6.2831853 * colouring_cycles * x);
-    return mix(colouring_base, colouring_accent, w);
+    return mix(g_material.base, g_material.accent, w);
 }

@@ -18,8 +18,18 @@ vec3 sky(vec3 rd) {
     return colour + lighting_sun_colour * 0.25 * pow(sun, 256.0);
 }
 
+// The material at a hit: the scene's [colouring] with the lighting's specular or, in a scene of
+// objects, its objects' materials blended there (scene_material, from the shader builder).
+Material material_at(vec3 p) {
+#ifdef SCENE_MATERIALS
+    return scene_material(p);
+#else
+    return Material(colouring_base, colouring_accent, lighting_specular);
+#endif
+}
+
 // Blinn-Phong from the sun (scaled by shadow visibility) plus sky ambient (scaled by occlusion).
-vec3 shade(vec3 albedo, vec3 n, vec3 view, float visibility, float occlusion) {
+vec3 shade(vec3 albedo, float specular_strength, vec3 n, vec3 view, float visibility, float occlusion) {
     vec3 l = sun_direction();
     float diffuse = max(dot(n, l), 0.0);
     vec3 half_vector = safe_normalize(l + view, n);
@@ -27,7 +37,7 @@ vec3 shade(vec3 albedo, vec3 n, vec3 view, float visibility, float occlusion) {
     vec3 ambient = mix(lighting_sky_horizon, lighting_sky_zenith, dot(n, u_world_up) * 0.5 + 0.5);
     vec3 direct = lighting_sun_colour * visibility;
     return albedo * (lighting_ambient * ambient * occlusion + diffuse * direct)
-         + lighting_specular * specular * direct;
+         + specular_strength * specular * direct;
 }
 
 vec3 encode_srgb(vec3 linear) {

@@ -15,7 +15,8 @@ void main() {
     if (h.hit) {
         n = surface_normal(h.p, h.t, rd);
         stages.y = float(g_de_evals) - stages.x;
-        vec3 albedo = colouring_base;
+        g_material = material_at(vec3(h.p));
+        vec3 albedo = g_material.base;
 #ifdef HAS_SURFACE_COLOUR
         albedo = surface_colour(h.orbit);
 #endif
@@ -32,7 +33,7 @@ void main() {
         occlusion *= ao_from_steps(h.steps);
 #endif
         stages.w = float(g_de_evals) - stages.x - stages.y - stages.z;
-        colour = shade(albedo, n, -rd, visibility, occlusion);
+        colour = shade(albedo, g_material.specular, n, -rd, visibility, occlusion);
 #ifdef FX_FOG
         colour = apply_fog(colour, float(h.t));
 #endif

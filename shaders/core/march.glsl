@@ -11,13 +11,19 @@ struct Hit {
     Orbit orbit;   // the orbit at the hit, for colouring
 };
 
-// The part of the ray worth marching: inside the bounding sphere (unless disabled) and max_distance.
+// The part of the ray worth marching: inside the bounding sphere (unless disabled, or the scene is
+// unbounded: scene_bound() < 0, as for an infinite repetition) and max_distance.
 bool march_span(vec3r ro, vec3 rd, out vec2r span) {
 #ifdef QUALITY_BOUNDING_NONE
     span = vec2r(0.0, quality_max_distance);
     return true;
 #else
-    if (!sphere_span(ro, rd, scene_bound(), span)) return false;
+    float bound = scene_bound();
+    if (bound < 0.0) {
+        span = vec2r(0.0, quality_max_distance);
+        return true;
+    }
+    if (!sphere_span(ro, rd, bound, span)) return false;
     span = vec2r(max(span.x, 0.0), min(span.y, real(quality_max_distance)));
     return span.y > span.x;
 #endif

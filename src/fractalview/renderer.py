@@ -9,7 +9,7 @@ from typing import Callable, Iterator
 import moderngl
 import numpy as np
 
-from . import catalog
+from . import catalog, tree_build
 from .context import get_context
 from .frame import Frame
 from .scene import Scene
@@ -45,7 +45,9 @@ class Renderer:
     def set_uniforms(self, program: moderngl.Program, scene: Scene, width: int, height: int) -> None:
         values = _camera_uniforms(scene.camera)
         values["u_resolution"] = (float(width), float(height))
-        units = [(catalog.fractals()[scene.fractal], scene.params)]
+        units = [] if scene.objects else [(catalog.fractals()[scene.fractal], scene.params)]
+        if scene.objects:
+            values.update(tree_build.uniforms(scene.objects, scene.colouring, scene.lighting))
         units += [(catalog.sections()[name], getattr(scene, name)) for name in catalog.sections()
                   if getattr(scene, name) is not None]
         if scene.hybrid:

@@ -14,6 +14,7 @@ from typing import Any, Mapping
 from . import catalog
 from .declarations import Param, Unit
 from .messages import shown_name, shown_source, shown_value
+from .scene_objects import OBJECT_UNIFORM_COMPONENTS, SceneObject, leaves, objects_from_data, uniform_components
 from .tables import ReadOnly, SceneError, check as _check, no_unknown as _no_unknown, table as _table
 
 SHADER_SECTIONS = ("lighting", "colouring", "quality")
@@ -37,7 +38,7 @@ RENDER_SETTINGS = (
 
 @dataclass(frozen=True)
 class Scene:
-    fractal: str
+    fractal: str | None  # None for a scene of objects
     params: Mapping[str, Any]
     camera: Mapping[str, Any]
     lighting: Mapping[str, Any]
@@ -45,6 +46,7 @@ class Scene:
     effects: Mapping[str, Mapping[str, Any]]
     quality: Mapping[str, Any]
     hybrid: Mapping[str, Any] | None = None  # formula, params (of the second formula), and the section's knobs
+    objects: tuple[SceneObject, ...] = ()  # a scene of objects ([[objects]]) instead of one fractal
 
     def __post_init__(self) -> None:
         """Every table stored read-only, however the Scene was built: a Scene is a value (undo, caches and
@@ -56,14 +58,21 @@ class Scene:
         freeze("effects", ReadOnly({name: ReadOnly(values) for name, values in self.effects.items()}))
         if self.hybrid is not None:
             freeze("hybrid", ReadOnly({**self.hybrid, "params": ReadOnly(self.hybrid["params"])}))
+        freeze("objects", tuple(self.objects))
+
+    @property
+    def label(self) -> str:
+        """What the scene shows, in a word: its fractal, or "objects" (window titles, file names)."""
+        return self.fractal or "objects"
 
     def to_dict(self) -> dict[str, Any]:
         """Plain data (lists, not tuples) for TOML; scene_from_dict(to_dict()) == self."""
         def plain(table: Mapping[str, Any]) -> dict[str, Any]:
             return {k: list(v) if isinstance(v, tuple) else v for k, v in table.items()}
+        what = {"objects": [o.to_dict() for o in self.objects]} if self.objects else \
+            {"fractal": self.fractal, "params": plain(self.params)}
         return {
-            "fractal": self.fractal,
-            "params": plain(self.params),
+            **what,
             "camera": plain(self.camera),
             "lighting": plain(self.lighting),
             "colouring": plain(self.colouring),
@@ -145,7 +154,9 @@ def scene_from_dict(data: Mapping[str, Any], source: str) -> Scene:
     source = shown_source(source)
     if not isinstance(data, Mapping):
         raise SceneError(f"{source}: expected a table (fractal = ..., [params], ...), got {shown_value(data)}")
-    _no_unknown(data, ("fractal", "params", "camera", "effects", HYBRID) + SHADER_SECTIONS, source, "")
+    _no_unknown(data, ("fractal", "params", "camera", "effects", HYBRID, "objects") + SHADER_SECTIONS, source, "")
+    if "objects" in data:
+        return _scene_of_objects(data, source)
     name = data.get("fractal")
     fractals = catalog.fractals()
     if not isinstance(name, str):
@@ -163,6 +174,26 @@ def scene_from_dict(data: Mapping[str, Any], source: str) -> Scene:
                          f"(fractals that have one: {', '.join(able) or 'none'})")
     hybrid = _hybrid(data[HYBRID], name, tables["quality"], source) if HYBRID in data else None
     return Scene(fractal=name, effects=_effects(data.get("effects", {}), source), hybrid=hybrid, **tables)
+
+
+def _scene_of_objects(data: Mapping[str, Any], source: str) -> Scene:
+    """A scene whose [[objects]] take the place of fractal and [params]."""
+    for key in ("fractal", "params", HYBRID):
+        if key in data:
+            raise SceneError(f"{source}: {key}: a scene has either fractal = NAME or [[objects]], not both "
+                             "(a fractal can be one of the objects)")
+    objects = objects_from_data(data["objects"], source)
+    tables = {section: _table(data, section, section_params(section), source) for section in ("camera",) + SHADER_SECTIONS}
+    _check_camera(tables["camera"], source)
+    if tables["quality"]["precision"] != "float":
+        raise SceneError(f"{source}: [quality] precision: scenes of objects run in float only")
+    used = uniform_components(objects)
+    if used > OBJECT_UNIFORM_COMPONENTS:
+        raise SceneError(f"{source}: objects: {len(leaves(objects))} objects need about {used} uniform components, "
+                         f"more than the {OBJECT_UNIFORM_COMPONENTS} a program can give them (OpenGL 3.3); use "
+                         "fewer objects, or a domain repetition of one")
+    return Scene(fractal=None, params={}, effects=_effects(data.get("effects", {}), source), objects=objects,
+                 **tables)
 
 
 def _hybrid(given: Any, first: str, quality: Mapping[str, Any], source: str) -> dict[str, Any]:

@@ -12,7 +12,7 @@ import hashlib
 import re
 from dataclasses import dataclass
 
-from . import catalog
+from . import catalog, tree_build
 from .preprocessor import Composed, compose
 
 GLSL_VERSION = "#version 330 core"
@@ -81,7 +81,8 @@ def structural_defines(scene) -> dict[str, None]:
 def structure_key(scene) -> tuple:
     """All of a scene that its composed source depends on; scenes with equal keys share a program."""
     formula = scene.hybrid["formula"] if scene.hybrid else None
-    return scene.fractal, formula, tuple(sorted(scene.effects)), tuple(structural_defines(scene))
+    return (scene.fractal, formula, tree_build.structure(scene.objects), tuple(sorted(scene.effects)),
+            tuple(structural_defines(scene)))
 
 
 def fragment_source(scene, entry: str = "core/main.glsl") -> FragmentSource:
@@ -91,16 +92,20 @@ def fragment_source(scene, entry: str = "core/main.glsl") -> FragmentSource:
 
 
 @functools.cache
-def _composed(fractal: str, formula: str | None, effects: tuple[str, ...], defines: tuple[str, ...],
-              entry: str) -> FragmentSource:
+def _composed(fractal: str | None, formula: str | None, tree: tuple, effects: tuple[str, ...],
+              defines: tuple[str, ...], entry: str) -> FragmentSource:
     lines = [GLSL_VERSION]
     if "QUALITY_PRECISION_DOUBLE" in defines:
         lines.append("#extension GL_ARB_gpu_shader_fp64 : require")
-    lines += ['#include "core/prelude.glsl"', f'#include "fractals/{fractal}.glsl"']
+    lines.append('#include "core/prelude.glsl"')
+    if tree:
+        lines += ['#include "core/scene_tree.glsl"'] + tree_build.includes(tree) + [tree_build.glue(tree)]
+    else:
+        lines.append(f'#include "fractals/{fractal}.glsl"')
     if formula:
         lines += [f'#include "fractals/{formula}.glsl"', '#include "core/hybrid.glsl"',
                   _HYBRID_GLUE.format(first=fractal, second=formula)]
-    else:
+    elif not tree:
         lines.append(_GLUE.format(name=fractal))
     lines.append('#include "core/library.glsl"')
     lines += [f'#include "effects/{name}.glsl"' for name in effects]

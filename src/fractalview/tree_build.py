@@ -1,0 +1,191 @@
+"""A scene of objects as GLSL: every node's file spliced under its own prefix, and the calls that join them.
+
+Each visible node of the tree, numbered depth first, gets a prefix oN. Its files are included renamed:
+core/object.glsl as oN (transform and material uniforms), its shape or fractal as oNf, its operator as
+oNop, its deformations as oNd0, oNd1 ... and its domain operations as oNm0, oNm1 ... So two objects
+made from one file have their own uniforms, and a parameter is the uniform PREFIX_KEY.
+
+What is written here is only the order of calls; every formula is in the node files. The structure (no
+parameter values) decides the source: a slider never recompiles, a new node does, once.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Iterator
+
+import numpy as np
+
+from . import catalog
+from .reference.transforms import rotation_xyz
+from .scene_objects import SceneObject
+
+FOLDERS = {"fractal": "fractals", "shape": "shapes"}
+
+
+def structure(objects: tuple[SceneObject, ...]) -> tuple:
+    """What the composed source depends on: the visible tree's kinds, names, operators and modifiers."""
+    return tuple((o.kind, o.name, o.op, tuple(m.type for m in o.deform), tuple(m.type for m in o.domain),
+                  structure(o.objects)) for o in objects if not o.hidden)
+
+
+def _numbered(nodes: tuple, children) -> Iterator[tuple[str, Any]]:
+    """(prefix, node) for every node, depth first: the one numbering glue and uniforms share."""
+    counter = iter(range(1 << 30))
+
+    def walk(items):
+        for item in items:
+            yield f"o{next(counter)}", item
+            yield from walk(children(item))
+    return walk(nodes)
+
+
+def includes(tree: tuple) -> list[str]:
+    """The #include lines of every node's files, each under its prefix."""
+    lines = []
+    for prefix, (kind, name, op, deforms, domains, _) in _numbered(tree, lambda node: node[5]):
+        lines.append(f'#include "core/object.glsl" as {prefix}')
+        if kind in FOLDERS:
+            lines.append(f'#include "{FOLDERS[kind]}/{name}.glsl" as {prefix}f')
+        lines.append(f'#include "operators/{op}.glsl" as {prefix}op')
+        lines += [f'#include "deform/{t}.glsl" as {prefix}d{j}' for j, t in enumerate(deforms)]
+        lines += [f'#include "domain/{t}.glsl" as {prefix}m{j}' for j, t in enumerate(domains)]
+    return lines
+
+
+def glue(tree: tuple) -> str:
+    """scene_de, scene_bound and scene_material for the tree, after its files are included."""
+    nodes, roots = _layout(tree)
+    out = [_node_functions(prefix, node, members) for prefix, node, members in reversed(nodes)]  # callees first
+    out.append(_combination("root_distance", roots))
+    factor = max([1.0] + [float(catalog.nodes("operator")[node[2]].attrs.get("lipschitz", "1")) for _, node, _ in nodes])
+    out.append(f"""\
+real scene_de(vec3r point, inout Orbit orbit) {{
+    Material unused;
+    return real(root_distance(vec3(point), orbit, unused));
+}}
+float scene_bound() {{ return {_bound_of(roots)}; }}
+#define SCENE_MATERIALS
+Material scene_material(vec3 p) {{
+    Orbit orbit = orbit_start();
+    Material material;
+    root_distance(p, orbit, material);
+    return material;
+}}
+const float SCENE_STEP_FACTOR = {1.0 / factor!r}; // the operators' declared Lipschitz factors""")
+    return "\n".join(out)
+
+
+def _layout(tree: tuple) -> tuple[list[tuple[str, tuple, list[str]]], list[str]]:
+    """(prefix, node, its members' prefixes) for every node in _numbered's order, and the roots' prefixes."""
+    counter = iter(range(1 << 30))
+    nodes: list[tuple[str, tuple, list[str]]] = []
+
+    def walk(items: tuple) -> list[str]:
+        prefixes = []
+        for node in items:
+            prefix = f"o{next(counter)}"
+            members: list[str] = []
+            nodes.append((prefix, node, members))
+            members += walk(node[5])
+            prefixes.append(prefix)
+        return prefixes
+    return nodes, walk(tree)
+
+
+def _node_functions(prefix: str, node: tuple, members: list[str]) -> str:
+    """oN_distance(p, orbit, material): the node's distance in its parent's space, and oN_radius()."""
+    kind, name, _, deforms, domains, _ = node
+    kinds = [catalog.nodes("deform")[t].attrs.get("kind", "point") for t in deforms]
+    moves = [f"    q = {prefix}m{j}_domain(q);" for j in range(len(domains))]
+    moves += [f"    q = {prefix}d{j}_deform(q);" for j, k in enumerate(kinds) if k == "point"]
+    changes = [f"    d = {prefix}d{j}_displace(q, d);" for j, k in enumerate(kinds) if k == "distance"]
+    steepness = " * ".join([f"{prefix}d{j}_lipschitz(reach)" for j in range(len(deforms))]) or "1.0"
+    if kind == "group":
+        body = [_combination(prefix + "_members", members)]
+        radius = _bound_of(members)
+        evaluate = f"    float d = {prefix}_members(q, orbit, material);"
+    else:
+        body = []
+        radius = f"{prefix}f_bound()"
+        call = f"float({prefix}f_de(vec3r(q), orbit)) * {prefix}f_step_factor" if kind == "fractal" else f"{prefix}f_de(q)"
+        evaluate = f"    material = {prefix}_material();\n    float d = {call};"
+    # the object's own bound, through each deformation, then through each domain operation (outermost last)
+    bound = radius
+    for j in range(len(deforms)):
+        bound = f"{prefix}d{j}_bound({bound})"
+    for j in reversed(range(len(domains))):
+        bound = f"{prefix}m{j}_bound({bound})"
+    return "\n".join(body + [f"""\
+float {prefix}_radius() {{ return {prefix}_bound({bound}); }}
+float {prefix}_distance(vec3 p, inout Orbit orbit, inout Material material) {{
+    vec3 q = {prefix}_local(p);
+    float radius = {radius};
+    float reach = radius < 0.0 ? quality_max_distance : radius; // where the deformations' steepness counts
+{chr(10).join(moves)}
+{evaluate}
+{chr(10).join(changes)}
+    return d * {prefix}_scale / ({steepness});
+}}"""])
+
+
+def _combination(name: str, members: list[str]) -> str:
+    """name(p, orbit, material): the members joined in order, each by its own operator."""
+    lines = [f"float {name}(vec3 p, inout Orbit orbit, inout Material material) {{",
+             f"    float d = {members[0]}_distance(p, orbit, material);"] if members else \
+        [f"float {name}(vec3 p, inout Orbit orbit, inout Material material) {{", "    float d = SAFE_HUGE;"]
+    for member in members[1:]:
+        lines += ["    {",
+                  "        Orbit other = orbit_start();",
+                  "        Material theirs;",
+                  f"        float e = {member}_distance(p, other, theirs);",
+                  f"        vec2 joined = {member}op_op(d, e);",
+                  "        if (joined.y > 0.5) orbit = other;",
+                  "        material = mix_material(material, theirs, joined.y);",
+                  "        d = joined.x;",
+                  "    }"]
+    return "\n".join(lines + ["    return d;", "}"])
+
+
+def _bound_of(members: list[str]) -> str:
+    """The radius holding all members, or -1 if any is unbounded."""
+    if not members:
+        return "1.0"
+    expression = f"{members[0]}_radius()"
+    for member in members[1:]:
+        expression = f"bound_union({expression}, {member}_radius())"
+    return expression
+
+
+def uniforms(objects: tuple[SceneObject, ...], colouring, lighting) -> dict[str, Any]:
+    """Every uniform value of the objects' nodes, under the names glue() gives them."""
+    values: dict[str, Any] = {}
+    visible = _visible(objects)
+    for prefix, obj in _numbered(visible, lambda o: _visible(o.objects)):
+        t = obj.transform
+        values[f"{prefix}_position"] = tuple(map(float, t["position"]))
+        inverse = rotation_xyz(t["rotation"]).T  # world to object
+        values[f"{prefix}_rotation"] = tuple(np.asarray(inverse, np.float32).T.reshape(-1))  # column-major
+        values[f"{prefix}_scale"] = float(t["scale"])
+        material = obj.material or {"base": colouring["base"], "accent": colouring["accent"],
+                                    "specular": lighting["specular"]}
+        values[f"{prefix}_base"], values[f"{prefix}_accent"] = tuple(material["base"]), tuple(material["accent"])
+        values[f"{prefix}_specular"] = float(material["specular"])
+        unit = obj.unit()
+        if unit is not None:
+            _put(values, f"{prefix}f", unit.params, obj.params)
+        _put(values, f"{prefix}op", catalog.nodes("operator")[obj.op].params, obj.op_params)
+        for j, m in enumerate(obj.deform):
+            _put(values, f"{prefix}d{j}", catalog.nodes("deform")[m.type].params, m.params)
+        for j, m in enumerate(obj.domain):
+            _put(values, f"{prefix}m{j}", catalog.nodes("domain")[m.type].params, m.params)
+    return values
+
+
+def _visible(objects: tuple[SceneObject, ...]) -> tuple[SceneObject, ...]:
+    return tuple(o for o in objects if not o.hidden)
+
+
+def _put(values: dict[str, Any], prefix: str, params, table) -> None:
+    for param in params:
+        if param.uniform:
+            values[f"{prefix}_{param.key}"] = param.uniform_value(table[param.key])
