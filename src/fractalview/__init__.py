@@ -3,18 +3,41 @@
     scene = fractalview.load_scene("scenes/mandelbulb.toml")   # or a PNG that fractalview saved
     frame = fractalview.render(scene, 320, 180)                # .color .depth .steps ...
     fractalview.save_png("m.png", frame.color, scene)
+
+The names load on first use (PEP 562), so that `import fractalview` costs nothing: the command line
+imports this package before it can catch a Ctrl-C, and `fractalview list` needs no numpy.
 """
 
-from __future__ import annotations
-
-from .frame import Frame
-from .image_io import save_png
-from .scene import Scene, SceneError
-from .scene_io import load_scene, save_scene
+# No imports at all, not even `from __future__` (which imports the module __future__): each import here
+# is a moment when a Ctrl-C would print a traceback from inside this file.
+TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing (type checkers know the name)
+if TYPE_CHECKING:
+    from .frame import Frame
+    from .image_io import save_png
+    from .scene import Scene, SceneError
+    from .scene_io import load_scene, save_scene
 
 __all__ = ["Frame", "Scene", "SceneError", "load_scene", "save_scene", "save_png", "render", "default_renderer"]
 
+_LAZY = {"Frame": "frame", "save_png": "image_io", "Scene": "scene", "SceneError": "scene",
+         "load_scene": "scene_io", "save_scene": "scene_io"}
+
 _renderer = None
+
+
+def __getattr__(name: str):
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    import importlib
+
+    value = getattr(importlib.import_module(f".{module}", __name__), name)
+    globals()[name] = value  # once loaded, an ordinary attribute
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__))
 
 
 def default_renderer():
@@ -27,6 +50,6 @@ def default_renderer():
     return _renderer
 
 
-def render(scene: Scene, width: int, height: int, **options) -> Frame:
+def render(scene: "Scene", width: int, height: int, **options) -> "Frame":
     """Render a scene headless (or on the current context); options go to Renderer.render."""
     return default_renderer().render(scene, width, height, **options)

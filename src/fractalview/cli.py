@@ -1,45 +1,130 @@
 """The command line: `fractalview [SCENE]`, `fractalview render`, `fractalview list`.
 
 Every failure the user can cause (a bad scene, an unwritable output, a shader that does not compile)
-ends with one line on stderr and exit status 2, never a traceback.
+ends with one line on stderr and exit status 2, never a traceback. So do the ways a user stops it:
+Ctrl-C (130), SIGTERM and SIGHUP (128 + the signal, after the same clean-up as Ctrl-C) and a reader
+that closes the pipe (141, quietly, as `yes | head -1`). This module imports only sys at the top: the
+rest is imported inside main's handlers, so that a Ctrl-C during the imports is quiet too.
 """
 
-from __future__ import annotations
+import sys  # and nothing else here, not even `from __future__` (an import of its own): see main
 
-import argparse
-import sys
-from pathlib import Path
+TYPE_CHECKING = False  # typing.TYPE_CHECKING without importing typing
+if TYPE_CHECKING:
+    from .declarations import Param
 
-from . import catalog
-from .context import ContextError
-from .declarations import DeclarationError, Param
-from .files import OutputError
-from .preprocessor import PreprocessError
-from .scene import SceneError
-from .shader_build import ShaderError
-
-USER_ERRORS = (SceneError, OutputError, ShaderError, ContextError, PreprocessError, DeclarationError)
 SUBCOMMANDS = ("render", "list", "bench")
 MAX_PIXELS = 64 * 10**6  # the frame's float arrays take about 60 bytes a pixel
+STOP_SIGNALS = ("SIGTERM", "SIGHUP")
+SIGPIPE_STATUS = 128 + 13
+
+
+class Stopped(SystemExit):
+    """SIGTERM or SIGHUP, raised wherever the program is so that it unwinds as Ctrl-C does (the
+    temporary file of a write is deleted, the progress bar closed). A SystemExit, so that no
+    `except Exception` on the way stops it."""
 
 
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     try:
+        with _StopSignals():
+            return _run(argv)
+    except KeyboardInterrupt:
+        return 130
+    except Stopped as exc:
+        return exc.code
+    except BrokenPipeError:
+        return _after_closed_pipe()
+    except RuntimeError as exc:  # Python 3.11 wraps what a signal raises in a class's __set_name__
+        if isinstance(exc.__cause__, KeyboardInterrupt):
+            return 130
+        if isinstance(exc.__cause__, Stopped):
+            return exc.__cause__.code
+        raise
+
+
+def _run(argv: list[str]) -> int:
+    user_errors = _user_errors()
+    try:
         if argv and argv[0] in SUBCOMMANDS:
-            return {"render": _render, "list": _list, "bench": _bench}[argv[0]](argv[1:])
-        return _explore(argv)
-    except USER_ERRORS as exc:
+            status = {"render": _render, "list": _list, "bench": _bench}[argv[0]](argv[1:])
+        else:
+            status = _explore(argv)
+        sys.stdout.flush()  # a closed pipe shows up here, inside main, not in the interpreter's exit
+        return status
+    except user_errors as exc:
         print(f"fractalview: error: {exc}", file=sys.stderr)
         return 2
+    except BrokenPipeError:
+        raise
     except OSError as exc:  # e.g. a benchmark's --out folder that cannot be written
         print(f"fractalview: error: {exc.filename or ''}: {exc.strerror or exc}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
-        return 130
+
+
+def _user_errors() -> tuple[type[Exception], ...]:
+    from .context import ContextError
+    from .declarations import DeclarationError
+    from .files import OutputError
+    from .preprocessor import PreprocessError
+    from .scene import SceneError
+    from .shader_build import ShaderError
+
+    return SceneError, OutputError, ShaderError, ContextError, PreprocessError, DeclarationError
+
+
+class _StopSignals:
+    """While main runs, SIGTERM and SIGHUP raise Stopped(128 + signum) instead of killing the process on
+    the spot, which left a render's temporary file behind. A signal that was ignored when we started
+    (nohup) stays ignored; other handlers (the explorer's, while its window is open) take over and give
+    this one back as usual."""
+
+    def __enter__(self) -> "_StopSignals":
+        import signal
+
+        self.previous = {}
+        for name in STOP_SIGNALS:
+            signum = getattr(signal, name, None)  # Windows has no SIGHUP
+            if signum is None or signal.getsignal(signum) != signal.SIG_DFL:
+                continue
+            try:
+                self.previous[signum] = signal.signal(signum, self._stop)
+            except ValueError:  # main() called off the main thread: signals are not ours to set
+                break
+        return self
+
+    def __exit__(self, *exc) -> None:
+        import signal
+
+        for signum, handler in self.previous.items():
+            signal.signal(signum, handler)
+
+    def _stop(self, signum: int, frame) -> None:
+        import signal
+
+        for other in self.previous:  # the clean-up is under way: a second signal must not cut it short
+            signal.signal(other, signal.SIG_IGN)
+        raise Stopped(128 + signum)
+
+
+def _after_closed_pipe() -> int:
+    """stdout's reader went away (`fractalview list | head -1`). Unix tools die of SIGPIPE there,
+    silently, and the shell reports 128 + 13; Python ignores SIGPIPE, so say the same by hand (a
+    pipeline under `set -o pipefail` then sees what it would from `yes`). stdout is pointed at devnull
+    so that the interpreter's last flush does not fail again, loudly."""
+    import os
+
+    try:
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+    except (AttributeError, OSError, ValueError):  # no real stdout (main called in-process)
+        pass
+    return SIGPIPE_STATUS
 
 
 def _size(text: str) -> tuple[int, int]:
+    import argparse
+
     try:
         w, h = (int(v) for v in text.lower().split("x"))
     except ValueError:
@@ -51,6 +136,8 @@ def _size(text: str) -> tuple[int, int]:
 
 
 def _positive(text: str) -> int:
+    import argparse
+
     try:
         value = int(text)
     except ValueError:
@@ -61,6 +148,11 @@ def _positive(text: str) -> int:
 
 
 def _render(argv: list[str]) -> int:
+    import argparse
+    from pathlib import Path
+
+    from .files import OutputError
+
     parser = argparse.ArgumentParser(prog="fractalview render", description="Render a scene to a PNG.")
     parser.add_argument("scene", help="a .toml scene or a PNG that fractalview wrote")
     parser.add_argument("-o", "--output", required=True, help="PNG to write (the scene is embedded)")
@@ -109,6 +201,10 @@ class _progress_bar:
 
 
 def _list(argv: list[str]) -> int:
+    import argparse
+
+    from . import catalog
+
     parser = argparse.ArgumentParser(prog="fractalview list",
                                      description="List fractals and effects with their parameters.")
     parser.parse_args(argv)
@@ -122,7 +218,7 @@ def _list(argv: list[str]) -> int:
     return 0
 
 
-def _print_unit(name: str, help_text: str, params: tuple[Param, ...]) -> None:
+def _print_unit(name: str, help_text: str, params: "tuple[Param, ...]") -> None:
     print(f"  {name}: {help_text}")
     for p in params:
         default = ",".join(f"{v:g}" for v in p.default) if p.type == "vec3" else p.default
@@ -130,6 +226,12 @@ def _print_unit(name: str, help_text: str, params: tuple[Param, ...]) -> None:
 
 
 def _bench(argv: list[str]) -> int:
+    import argparse
+    from pathlib import Path
+
+    from . import catalog
+    from .scene import SceneError
+
     parser = argparse.ArgumentParser(prog="fractalview bench", description="Measure what quality costs.")
     parser.add_argument("which", choices=["scenes", "effects", "accuracy", "zoom", "mesh"],
                         help="scenes: every scene's render time; effects: each effect alone against the bare scene; accuracy: every quality knob "
@@ -168,6 +270,9 @@ def _bench(argv: list[str]) -> int:
 
 
 def _explore(argv: list[str]) -> int:
+    import argparse
+    from pathlib import Path
+
     parser = argparse.ArgumentParser(
         prog="fractalview", description="Explore a 3D fractal (subcommands: render, list).")
     parser.add_argument("scene", nargs="?", help="a .toml scene or a fractalview PNG (default: the Mandelbulb)")

@@ -1,19 +1,27 @@
-"""Scenes on disk: TOML files, and PNGs that carry their scene in a text chunk."""
+"""Scenes on disk: TOML files, and PNGs that carry their scene in a text chunk.
+
+Whatever the path names (a hostile PNG, /dev/zero, a pipe, bytes that are not text), loading it either
+gives a Scene or raises SceneError in one line, and costs bounded time and memory: a scene is at most
+MAX_SCENE bytes, and a PNG's pixels are never decoded (png_text walks its chunks).
+"""
 
 from __future__ import annotations
 
-import io
 import os
+import stat
 import tomllib
 from pathlib import Path
+from typing import BinaryIO
 
 import tomli_w
 
+from . import png_text
 from .files import write_atomically
 from .scene import Scene, SceneError, scene_from_dict
 
 PNG_SCENE_KEY = "fractalview-scene"
-PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+PNG_SIGNATURE = png_text.SIGNATURE
+MAX_SCENE = png_text.MAX_TEXT  # a scene is a few KB; one limit for a file and for an embedded scene
 
 
 def scene_to_toml(scene: Scene) -> str:
@@ -23,24 +31,36 @@ def scene_to_toml(scene: Scene) -> str:
 def scene_from_toml(text: str, source: str) -> Scene:
     try:
         data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
+    except ValueError as exc:  # TOMLDecodeError, and int() refusing a number of more than 4300 digits
         raise SceneError(f"{source}: malformed TOML: {exc}") from None
+    except RecursionError:  # tomllib recurses once a level: a few hundred nested [ or { are enough
+        raise SceneError(f"{source}: nesting too deep") from None
+    except MemoryError:
+        raise SceneError(f"{source}: too large to parse") from None
     return scene_from_dict(data, source)
 
 
 def load_scene(path: str | os.PathLike) -> Scene:
-    """A Scene from a .toml scene file or from a PNG that fractalview wrote."""
+    """A Scene from a .toml scene file or from a PNG that fractalview wrote.
+
+    Any file will do, and so will a pipe or a device (/dev/stdin): a stream is read only as far as a
+    scene can go, so /dev/zero is refused, not read until memory runs out.
+    """
     path = Path(path)
+    with _opened(path) as handle:
+        try:
+            regular = stat.S_ISREG(os.fstat(handle.fileno()).st_mode)
+            head = handle.read(len(PNG_SIGNATURE))
+            if head == PNG_SIGNATURE:
+                size = os.fstat(handle.fileno()).st_size if regular else None
+                return scene_from_toml(_png_scene_text(handle, size, path), f"{path} (embedded scene)")
+            raw = head + handle.read(MAX_SCENE + 1 - len(head))
+        except OSError as exc:
+            raise SceneError(f"{path}: cannot read: {exc.strerror or exc}") from None
+    if len(raw) > MAX_SCENE:
+        raise SceneError(f"{path}: larger than {MAX_SCENE >> 20} MB; not a scene")
     try:
-        raw = path.read_bytes()
-    except FileNotFoundError:
-        raise SceneError(f"{path}: no such file") from None
-    except OSError as exc:
-        raise SceneError(f"{path}: cannot read: {exc.strerror}") from None
-    if raw.startswith(PNG_SIGNATURE):
-        return scene_from_toml(_png_scene_text(raw, path), f"{path} (embedded scene)")
-    try:
-        text = raw.decode("utf-8")
+        text = raw.decode("utf-8-sig")  # a byte-order mark (Windows editors write one) is not TOML
     except UnicodeDecodeError:
         raise SceneError(f"{path}: not a TOML scene or a fractalview PNG") from None
     return scene_from_toml(text, str(path))
@@ -50,13 +70,21 @@ def save_scene(scene: Scene, path: str | os.PathLike, overwrite: bool = False) -
     return write_atomically(path, scene_to_toml(scene).encode(), overwrite)
 
 
-def _png_scene_text(raw: bytes, path: Path) -> str:
-    from PIL import Image, UnidentifiedImageError
-
+def _opened(path: Path) -> BinaryIO:
     try:
-        with Image.open(io.BytesIO(raw)) as image:
-            text = getattr(image, "text", {}).get(PNG_SCENE_KEY)
-    except (UnidentifiedImageError, OSError, SyntaxError) as exc:
+        return open(path, "rb")
+    except FileNotFoundError:
+        raise SceneError(f"{path}: no such file") from None
+    except IsADirectoryError:
+        raise SceneError(f"{path}: is a folder, not a scene") from None
+    except OSError as exc:
+        raise SceneError(f"{path}: cannot read: {exc.strerror or exc}") from None
+
+
+def _png_scene_text(handle: BinaryIO, size: int | None, path: Path) -> str:
+    try:
+        text = png_text.find_text(handle, PNG_SCENE_KEY, size)
+    except png_text.PngTextError as exc:
         raise SceneError(f"{path}: unreadable PNG: {exc}") from None
     if text is None:
         raise SceneError(f"{path}: this PNG carries no fractalview scene")
