@@ -8,6 +8,7 @@ Every value is checked on the way in; a problem is one line naming the file and 
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass, replace
 from typing import Any, Mapping
 
@@ -130,6 +131,10 @@ EDITABLE = ("params", "camera") + SHADER_SECTIONS + ("effects", HYBRID, f"{HYBRI
 def _edited_table(data: dict[str, Any], section: Any, key: Any) -> dict[str, Any]:
     """The plain table of to_dict() that Scene.edited writes `key` into; a SceneError for a misuse, where
     indexing would raise KeyError or TypeError."""
+    if isinstance(section, str) and section.startswith("objects["):
+        if not isinstance(key, str):
+            raise SceneError(f"<edit>: [{shown_name(section)}] {shown_name(key)}: expected a key (a string)")
+        return _object_table(data, section)
     if section == "fractal":
         raise SceneError("<edit>: fractal: not a table; Scene.with_fractal changes the fractal")
     if not isinstance(section, str) or section not in EDITABLE:
@@ -139,6 +144,26 @@ def _edited_table(data: dict[str, Any], section: Any, key: Any) -> dict[str, Any
     if section.startswith(HYBRID) and HYBRID not in data:
         raise SceneError(f"<edit>: [{section}]: this scene has no hybrid (a file adds one with a [hybrid] table)")
     return data[HYBRID]["params"] if section == f"{HYBRID}.params" else data[section]
+
+
+_OBJECT_PATH = re.compile(r"objects\[(\d+)\]")
+_OBJECT_TABLES = ("params", "transform", "material")
+
+
+def _object_table(data: dict[str, Any], section: str) -> dict[str, Any]:
+    """objects[i], objects[i].objects[j] ...: an object's own keys (op, k, hidden); with .params,
+    .transform or .material after it, that table of the object."""
+    steps = section.split(".")
+    table = steps.pop() if steps[-1] in _OBJECT_TABLES else ""
+    node: Any = {"objects": data.get("objects", [])}
+    for step in steps:
+        m = _OBJECT_PATH.fullmatch(step)
+        members = node.get("objects") if isinstance(node, dict) else None
+        if not m or not isinstance(members, list) or int(m.group(1)) >= len(members):
+            raise SceneError(f"<edit>: {shown_name(section)}: no such object (objects[i], objects[i].objects[j], "
+                             f"then optionally .{', .'.join(_OBJECT_TABLES)})")
+        node = members[int(m.group(1))]
+    return node.setdefault(table, {}) if table else node
 
 
 def section_params(name: str) -> tuple[Param, ...]:

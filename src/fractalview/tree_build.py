@@ -57,7 +57,10 @@ def glue(tree: tuple) -> str:
     nodes, roots = _layout(tree)
     out = [_node_functions(prefix, node, members) for prefix, node, members in reversed(nodes)]  # callees first
     out.append(_combination("root_distance", roots))
-    factor = max([1.0] + [float(catalog.nodes("operator")[node[2]].attrs.get("lipschitz", "1")) for _, node, _ in nodes])
+    steepest = max([1.0] + [float(catalog.nodes("operator")[node[2]].attrs.get("lipschitz", "1")) for _, node, _ in nodes])
+    # the fractals' declared step factors, and the operators' declared Lipschitz factors
+    factors = " * ".join([f"{1.0 / steepest!r}"] + [f"{prefix}f_step_factor" for prefix, node, _ in nodes
+                                                        if node[0] == "fractal"])
     out.append(f"""\
 real scene_de(vec3r point, inout Orbit orbit) {{
     Material unused;
@@ -71,7 +74,7 @@ Material scene_material(vec3 p) {{
     root_distance(p, orbit, material);
     return material;
 }}
-const float SCENE_STEP_FACTOR = {1.0 / factor!r}; // the operators' declared Lipschitz factors""")
+#define SCENE_STEP_FACTOR ({factors})""")
     return "\n".join(out)
 
 
@@ -107,7 +110,7 @@ def _node_functions(prefix: str, node: tuple, members: list[str]) -> str:
     else:
         body = []
         radius = f"{prefix}f_bound()"
-        call = f"float({prefix}f_de(vec3r(q), orbit)) * {prefix}f_step_factor" if kind == "fractal" else f"{prefix}f_de(q)"
+        call = f"float({prefix}f_de(vec3r(q), orbit))" if kind == "fractal" else f"{prefix}f_de(q)"
         evaluate = f"    material = {prefix}_material();\n    float d = {call};"
     # the object's own bound, through each deformation, then through each domain operation (outermost last)
     bound = radius
@@ -160,14 +163,16 @@ def uniforms(objects: tuple[SceneObject, ...], colouring, lighting) -> dict[str,
     """Every uniform value of the objects' nodes, under the names glue() gives them."""
     values: dict[str, Any] = {}
     visible = _visible(objects)
+    scene_material = {"base": colouring["base"], "accent": colouring["accent"], "specular": lighting["specular"]}
+    inherited = {id(o): scene_material for o in visible}  # a member without a material takes its group's
     for prefix, obj in _numbered(visible, lambda o: _visible(o.objects)):
+        material = obj.material or inherited[id(obj)]
+        inherited.update({id(member): material for member in obj.objects})
         t = obj.transform
         values[f"{prefix}_position"] = tuple(map(float, t["position"]))
         inverse = rotation_xyz(t["rotation"]).T  # world to object
         values[f"{prefix}_rotation"] = tuple(np.asarray(inverse, np.float32).T.reshape(-1))  # column-major
         values[f"{prefix}_scale"] = float(t["scale"])
-        material = obj.material or {"base": colouring["base"], "accent": colouring["accent"],
-                                    "specular": lighting["specular"]}
         values[f"{prefix}_base"], values[f"{prefix}_accent"] = tuple(material["base"]), tuple(material["accent"])
         values[f"{prefix}_specular"] = float(material["specular"])
         unit = obj.unit()

@@ -19,15 +19,24 @@ def reference(fractal: str) -> ModuleType:
 
 
 class SceneReference:
-    """The float64 DE of a whole scene: its fractal's reference module, or a hybrid of two modules'
-    map(z, dr, params) steps chained as shaders/core/hybrid.glsl chains them."""
+    """The float64 DE of a whole scene: its fractal's reference module, a hybrid of two modules'
+    map(z, dr, params) steps chained as shaders/core/hybrid.glsl chains them, or a tree of objects
+    (reference/objects.py)."""
 
     def __init__(self, scene):
         self.scene = scene
+        if scene.objects:
+            from .objects import TreeReference
+
+            self.tree = TreeReference(scene.objects, scene.quality["max_distance"])
+            return
+        self.tree = None
         self.first = reference(scene.fractal)
         self.second = reference(scene.hybrid["formula"]) if scene.hybrid else None
 
     def bound(self) -> float:
+        if self.tree:
+            return self.tree.bound()
         return float(self.scene.hybrid["bound"]) if self.second else self.first.bound(dict(self.scene.params))
 
     def _orbit(self, points):
@@ -51,6 +60,8 @@ class SceneReference:
     def de(self, points):
         import numpy as np
 
+        if self.tree:
+            return self.tree.de(points)
         if not self.second:
             return self.first.de(points, dict(self.scene.params))
         r, dr = self._orbit(points)
@@ -60,6 +71,8 @@ class SceneReference:
             return 0.5 * np.log(np.maximum(r, 1e-300)) * r / dr
 
     def inside(self, points):
+        if self.tree:
+            return self.tree.inside(points)
         if not self.second:
             return self.first.inside(points, dict(self.scene.params))
         r, _ = self._orbit(points)
