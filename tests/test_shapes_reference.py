@@ -146,8 +146,10 @@ def params_of(name: str, case: str) -> dict:
     return values
 
 
-def all_cases():
-    return [pytest.param(name, case, id=f"{name}-{case}") for name in shape_names() for case in CASES]
+def all_cases(bounded: bool = False):
+    """Every shape with every parameter case; only those with a bound (not the plane) if `bounded`."""
+    names = [n for n in shape_names() if not bounded or module(n).bound(unit(n).defaults()) >= 0]
+    return [pytest.param(name, case, id=f"{name}-{case}") for name in names for case in CASES]
 
 
 # --- sampling the surface ---------------------------------------------------------------------------------
@@ -269,11 +271,16 @@ def test_de_is_1_lipschitz(name, case):
     assert (change <= np.linalg.norm(step, axis=1) + 1e-9 * s.scale).all()
 
 
-@pytest.mark.parametrize("name, case", all_cases())
+@pytest.mark.parametrize("name, case", all_cases(bounded=True))
 def test_bound_holds_the_surface(name, case):
+    """(Not for the unbounded shapes, whose bound is negative: test_unbounded_shapes_say_so.)"""
     s = shape(name, case)
-    if s.radius < 0:
-        pytest.skip(f"{name} is unbounded")
     assert np.linalg.norm(s.samples, axis=1).max() <= s.radius * (1 + 1e-9)
     # and it is not far too large: some surface point reaches near it
     assert np.linalg.norm(s.samples, axis=1).max() >= 0.9 * s.radius
+
+
+@pytest.mark.parametrize("name", [n for n in shape_names() if module(n).bound(unit(n).defaults()) < 0])
+def test_unbounded_shapes_say_so(name):
+    for case in CASES:
+        assert shape(name, case).radius < 0
