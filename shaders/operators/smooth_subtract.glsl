@@ -1,0 +1,14 @@
+// @operator lipschitz=1 "Smooth subtraction: the new object carved out of what came before, the cut's rim rounded by blend radius k"
+// Polynomial smooth max of a and -b: max(a, -b) + e^2 / 4k with e = max(k - |a + b|, 0). Its gradient
+// is a convex combination of grad a and -grad b (weights in [0, 1] summing to 1), so lipschitz=1.
+// k = 0 is the sharp subtraction (e = 0, safe_div(0, 0) = 0).
+uniform float smooth_subtract_k; // @param min=0 max=4 default=0.25 group=Blend "Blend radius"
+
+vec2 smooth_subtract_op(float a, float b) {
+    float k = smooth_subtract_k;
+    float e = max(k - abs(a + b), 0.0);
+    float d = max(a, -b) + safe_div(e * e, 4.0 * k);
+    // b's weight: 1/2 on the line a = -b, 1 on the carved faces by k or more.
+    float share = k > 0.0 ? clamp(0.5 - 0.5 * (a + b) / k, 0.0, 1.0) : (-b > a ? 1.0 : 0.0);
+    return vec2(d, share);
+}
