@@ -175,7 +175,7 @@ def _render(argv: list[str]) -> int:
     with _progress_bar(f"rendering {width}x{height}") as progress:
         frame = render(scene, width, height, progress=progress)
     written = save_png(output, frame.color, scene, overwrite=args.overwrite)
-    print(f"wrote {written} ({width}x{height}, {scene.fractal})")
+    print(f"wrote {written} ({width}x{height}, {scene.label})")
     return 0
 
 
@@ -205,16 +205,29 @@ def _list(argv: list[str]) -> int:
 
     from . import catalog
 
-    parser = argparse.ArgumentParser(prog="fractalview list",
-                                     description="List fractals and effects with their parameters.")
+    from .scene_objects import MATERIAL, TRANSFORM
+
+    parser = argparse.ArgumentParser(prog="fractalview list", description="List fractals, effects and the "
+                                     "nodes of scenes of objects, with their parameters.")
     parser.parse_args(argv)
-    print("Fractals ([params] of a scene):")
+    print("Fractals ([params] of a scene, or fractal = NAME in [[objects]]):")
     for name, unit in catalog.fractals().items():
         _print_unit(name, unit.help, unit.params)
     print("\nEffects ([effects] of a scene; each is compiled in only when listed):")
     for name, unit in catalog.effects().items():
         excludes = unit.attrs.get("excludes")
         _print_unit(name, unit.help + (f" (not with {excludes})" if excludes else ""), unit.params)
+    headings = {"shape": "Shapes (shape = NAME in [[objects]], with its params)",
+                "operator": "Operators (op = NAME in [[objects]]; their parameters sit beside op)",
+                "deform": "Deformations (deform = [{ type = NAME, ... }] in [[objects]])",
+                "domain": "Domain operations (domain = [{ type = NAME, ... }] in [[objects]])"}
+    for kind, heading in headings.items():
+        print(f"\n{heading}:")
+        for name, unit in catalog.nodes(kind).items():
+            _print_unit(name, unit.help, unit.params)
+    print("\nEvery object's tables:")
+    for unit in (TRANSFORM, MATERIAL):
+        _print_unit(unit.name, unit.help, unit.params)
     return 0
 
 

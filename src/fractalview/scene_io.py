@@ -17,6 +17,7 @@ import tomli_w
 
 from . import png_text
 from .files import write_atomically
+from .messages import shown_source
 from .scene import Scene, SceneError, scene_from_dict
 
 PNG_SCENE_KEY = "fractalview-scene"
@@ -56,13 +57,13 @@ def load_scene(path: str | os.PathLike) -> Scene:
                 return scene_from_toml(_png_scene_text(handle, size, path), f"{path} (embedded scene)")
             raw = head + handle.read(MAX_SCENE + 1 - len(head))
         except OSError as exc:
-            raise SceneError(f"{path}: cannot read: {exc.strerror or exc}") from None
+            raise SceneError(f"{shown_source(path)}: cannot read: {exc.strerror or exc}") from None
     if len(raw) > MAX_SCENE:
-        raise SceneError(f"{path}: larger than {MAX_SCENE >> 20} MB; not a scene")
+        raise SceneError(f"{shown_source(path)}: larger than {MAX_SCENE >> 20} MB; not a scene")
     try:
         text = raw.decode("utf-8-sig")  # a byte-order mark (Windows editors write one) is not TOML
     except UnicodeDecodeError:
-        raise SceneError(f"{path}: not a TOML scene or a fractalview PNG") from None
+        raise SceneError(f"{shown_source(path)}: not a TOML scene or a fractalview PNG") from None
     return scene_from_toml(text, str(path))
 
 
@@ -74,18 +75,20 @@ def _opened(path: Path) -> BinaryIO:
     try:
         return open(path, "rb")
     except FileNotFoundError:
-        raise SceneError(f"{path}: no such file") from None
+        raise SceneError(f"{shown_source(path)}: no such file") from None
     except IsADirectoryError:
-        raise SceneError(f"{path}: is a folder, not a scene") from None
+        raise SceneError(f"{shown_source(path)}: is a folder, not a scene") from None
+    except ValueError:  # a NUL in the name: no file can have it
+        raise SceneError(f"{shown_source(path)}: a file name cannot hold a NUL character") from None
     except OSError as exc:
-        raise SceneError(f"{path}: cannot read: {exc.strerror or exc}") from None
+        raise SceneError(f"{shown_source(path)}: cannot read: {exc.strerror or exc}") from None
 
 
 def _png_scene_text(handle: BinaryIO, size: int | None, path: Path) -> str:
     try:
         text = png_text.find_text(handle, PNG_SCENE_KEY, size)
     except png_text.PngTextError as exc:
-        raise SceneError(f"{path}: unreadable PNG: {exc}") from None
+        raise SceneError(f"{shown_source(path)}: unreadable PNG: {exc}") from None
     if text is None:
-        raise SceneError(f"{path}: this PNG carries no fractalview scene")
+        raise SceneError(f"{shown_source(path)}: this PNG carries no fractalview scene")
     return text

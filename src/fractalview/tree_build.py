@@ -13,10 +13,7 @@ from __future__ import annotations
 
 from typing import Any, Iterator
 
-import numpy as np
-
 from . import catalog
-from .reference.transforms import rotation_xyz
 from .scene_objects import SceneObject
 
 FOLDERS = {"fractal": "fractals", "shape": "shapes"}
@@ -161,6 +158,10 @@ def _bound_of(members: list[str]) -> str:
 
 def uniforms(objects: tuple[SceneObject, ...], colouring, lighting) -> dict[str, Any]:
     """Every uniform value of the objects' nodes, under the names glue() gives them."""
+    import numpy as np  # here, not at the top: `fractalview list` and a Ctrl-C at start need no numpy
+
+    from .reference.transforms import rotation_xyz
+
     values: dict[str, Any] = {}
     visible = _visible(objects)
     scene_material = {"base": colouring["base"], "accent": colouring["accent"], "specular": lighting["specular"]}
