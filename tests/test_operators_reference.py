@@ -384,15 +384,15 @@ def test_repeat_keeps_a_lower_bound(spacing):
     assert ref.bound(r, values) < 0
 
 
-@pytest.mark.xfail(strict=True, reason="known limitation: a copy within its cell is not enough when the "
-                   "object is off-centre; a neighbour's copy across the face can be nearer than the own one")
-def test_repeat_of_an_off_centre_object_keeps_a_lower_bound():
+def test_repeat_of_an_off_centre_object_is_not_a_lower_bound_as_the_contract_warns():
+    """shaders/CONTRACT.md: a copy within its cell is not enough when the object is off-centre; a
+    neighbour's copy across the face can be nearer than the own one. So the DE over-reaches here."""
     ref, values = module("domain", "repeat"), params("domain", "repeat", spacing=(2.0, 2.0, 2.0))
     centre, r = np.array([0.85, 0.0, 0.0]), 0.1  # bound 0.95 <= spacing / 2
     p = np.array([[-0.95, 0.0, 0.0]])
     de = sphere(centre, r)(ref.domain(p, values))  # 1.7, from the own copy
     true = np.linalg.norm(p - (centre - [2.0, 0.0, 0.0]), axis=1) - r  # 0.1, the copy across the face
-    assert (de <= true).all()
+    assert de == pytest.approx([1.7]) and true == pytest.approx([0.1])
 
 
 @pytest.mark.parametrize("counts,spacing", [((3, 2, 1), (2.0, 2.5, 3.0)), ((1, 4, 5), (1.8, 2.0, 1.9))])

@@ -5,3 +5,8 @@
 vec2 intersect_op(float a, float b) {
     return vec2(max(a, b), b > a ? 1.0 : 0.0);
 }
+
+// How far the joined surface can reach beyond the two objects: nowhere (only ever less than both).
+float intersect_margin() {
+    return 0.0;
+}

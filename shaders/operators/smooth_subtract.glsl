@@ -12,3 +12,8 @@ vec2 smooth_subtract_op(float a, float b) {
     float share = k > 0.0 ? clamp(0.5 - 0.5 * (a + b) / k, 0.0, 1.0) : (-b > a ? 1.0 : 0.0);
     return vec2(d, share);
 }
+
+// How far the joined surface can reach beyond the two objects: nowhere (at least max(a, -b): it only shrinks).
+float smooth_subtract_margin() {
+    return 0.0;
+}

@@ -13,3 +13,8 @@ vec2 smooth_union_op(float a, float b) {
     float share = k > 0.0 ? clamp(0.5 + 0.5 * (a - b) / k, 0.0, 1.0) : (b < a ? 1.0 : 0.0);
     return vec2(d, share);
 }
+
+// How far the joined surface can reach beyond the two objects: the fillet lies at most k/4 below min(a, b).
+float smooth_union_margin() {
+    return 0.25 * smooth_union_k;
+}

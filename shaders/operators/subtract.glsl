@@ -4,3 +4,8 @@
 vec2 subtract_op(float a, float b) {
     return vec2(max(a, -b), -b > a ? 1.0 : 0.0);
 }
+
+// How far the joined surface can reach beyond the two objects: nowhere (only ever less than the first).
+float subtract_margin() {
+    return 0.0;
+}

@@ -5,3 +5,8 @@
 vec2 union_op(float a, float b) {
     return vec2(min(a, b), b < a ? 1.0 : 0.0);
 }
+
+// How far the joined surface can reach beyond the two objects: nowhere (the nearer of two surfaces).
+float union_margin() {
+    return 0.0;
+}

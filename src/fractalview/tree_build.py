@@ -152,7 +152,7 @@ def _bound_of(members: list[str]) -> str:
         return "1.0"
     expression = f"{members[0]}_radius()"
     for member in members[1:]:
-        expression = f"bound_union({expression}, {member}_radius())"
+        expression = f"bound_join({expression}, {member}_radius(), {member}op_margin())"
     return expression
 
 

@@ -34,7 +34,7 @@ class TreeReference:
         return self._join(self.objects, _points(points), signed=True)[0] <= 0.0
 
     def bound(self) -> float:
-        return _bound_union([self._radius(o) for o in self.objects])
+        return self._bound_of(self.objects)
 
     # --- the tree, as tree_build writes it ----------------------------------------------------------
 
@@ -76,9 +76,20 @@ class TreeReference:
             steepness *= node_reference("deform", m.type).lipschitz(reach, dict(m.params))
         return d * float(t["scale"]) / steepness
 
+    def _bound_of(self, members) -> float:
+        """The radius holding all members as joined, or -1 if one is unbounded (as bound_join)."""
+        if not members:
+            return 1.0
+        bound = self._radius(members[0])
+        for member in members[1:]:
+            radius = self._radius(member)
+            margin = node_reference("operator", member.op).margin(dict(member.op_params))
+            bound = -1.0 if bound < 0.0 or radius < 0.0 else max(bound, radius) + margin
+        return bound
+
     def _own_radius(self, obj) -> float:
         if obj.kind == "group":
-            return _bound_union([self._radius(o) for o in obj.objects if not o.hidden])
+            return self._bound_of(tuple(o for o in obj.objects if not o.hidden))
         return float(node_reference(obj.kind, obj.name).bound(dict(obj.params)))
 
     def _radius(self, obj) -> float:
@@ -93,10 +104,7 @@ class TreeReference:
         return float(np.linalg.norm(obj.transform["position"]) + r * obj.transform["scale"])
 
 
-def _bound_union(radii: list[float]) -> float:
-    if not radii:
-        return 1.0
-    return -1.0 if min(radii) < 0.0 else max(radii)
+
 
 
 def _points(points) -> np.ndarray:

@@ -14,3 +14,8 @@ LIPSCHITZ = 1.0  # the negated smooth min of -a and -b: gradient weights in [0, 
 def op(a, b, params: Mapping[str, Any]) -> tuple[np.ndarray, np.ndarray]:
     d, share = smooth_union.op(-np.asarray(a, np.float64), -np.asarray(b, np.float64), params)
     return -d, share
+
+
+def margin(params: Mapping[str, Any]) -> float:
+    """Nowhere beyond the two objects (at least max(a, b): it only shrinks)."""
+    return 0.0

@@ -13,3 +13,8 @@ LIPSCHITZ = 1.0  # the smooth max of two 1-Lipschitz functions, a and -b
 
 def op(a, b, params: Mapping[str, Any]) -> tuple[np.ndarray, np.ndarray]:
     return smooth_intersect.op(a, -np.asarray(b, np.float64), params)
+
+
+def margin(params: Mapping[str, Any]) -> float:
+    """Nowhere beyond the two objects (at least max(a, -b): it only shrinks)."""
+    return 0.0

@@ -18,3 +18,8 @@ def op(a, b, params: Mapping[str, Any]) -> tuple[np.ndarray, np.ndarray]:
     if k == 0.0:  # the sharp union, as the shader's safe_div(0, 0) = 0 makes it
         return np.minimum(a, b), (b < a).astype(np.float64)
     return np.minimum(a, b) - e * e / (4.0 * k), np.clip(0.5 + 0.5 * (a - b) / k, 0.0, 1.0)
+
+
+def margin(params: Mapping[str, Any]) -> float:
+    """The fillet lies at most k/4 below min(a, b): the surface reaches that far beyond both objects."""
+    return 0.25 * float(params["k"])
