@@ -211,3 +211,26 @@ def test_bad_objects_are_one_line_naming_the_object_and_key(data, message):
     with pytest.raises(SceneError, match=message) as refused:
         scene_from_dict(data, "s.toml")
     assert "\n" not in str(refused.value) and str(refused.value).startswith("s.toml: ")
+
+
+@pytest.mark.parametrize("name", OBJECT_SCENES)
+def test_nothing_of_a_shipped_scene_lies_outside_its_bound(renderer, name):
+    scene = fractalview.load_scene(scenes_dir() / f"{name}.toml")
+    reference = scene_reference(scene)
+    bound = reference.bound()
+    assert renderer.probe_bound(scene) == pytest.approx(bound, rel=1e-5)
+    if bound < 0:  # unbounded (an infinite repetition, a ground plane): marched to max_distance instead
+        return
+    rng = np.random.default_rng(9)
+    directions = rng.normal(size=(40000, 3))
+    directions /= np.linalg.norm(directions, axis=1, keepdims=True)
+    assert not reference.inside(directions * bound * rng.uniform(1.0, 1.3, (40000, 1))).any()
+
+
+def test_a_smooth_unions_fillet_widens_the_bound_by_a_quarter_of_k(renderer):
+    spheres = [{"shape": "sphere"}, {"shape": "sphere", "transform": {"position": [1.5, 0.0, 0.0]},
+                                     "op": "smooth_union", "k": 2.0}]
+    assert renderer.probe_bound(scene_of_objects(*spheres)) == pytest.approx(2.5 + 0.5)
+    spheres[1].update(op="union")
+    del spheres[1]["k"]
+    assert renderer.probe_bound(scene_of_objects(*spheres)) == pytest.approx(2.5)
