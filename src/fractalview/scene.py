@@ -147,23 +147,36 @@ def _edited_table(data: dict[str, Any], section: Any, key: Any) -> dict[str, Any
 
 
 _OBJECT_PATH = re.compile(r"objects\[(\d+)\]")
+_MODIFIER_PATH = re.compile(r"(deform|domain)\[(\d+)\]")
 _OBJECT_TABLES = ("params", "transform", "material")
 
 
 def _object_table(data: dict[str, Any], section: str) -> dict[str, Any]:
     """objects[i], objects[i].objects[j] ...: an object's own keys (op, k, hidden); with .params,
-    .transform or .material after it, that table of the object."""
+    .transform, .material, .deform[j] or .domain[j] after it, that table of the object."""
     steps = section.split(".")
-    table = steps.pop() if steps[-1] in _OBJECT_TABLES else ""
+    last = steps.pop() if steps[-1] in _OBJECT_TABLES or _MODIFIER_PATH.fullmatch(steps[-1]) else ""
+    node = object_entry(data, steps, section)
+    modifier = _MODIFIER_PATH.fullmatch(last)
+    if modifier:
+        entries = node.get(modifier.group(1), [])
+        if int(modifier.group(2)) >= len(entries):
+            raise SceneError(f"<edit>: {shown_name(section)}: the object has no {last}")
+        return entries[int(modifier.group(2))]
+    return node.setdefault(last, {}) if last else node
+
+
+def object_entry(data: dict[str, Any], steps: list[str], section: str) -> dict[str, Any]:
+    """The plain table of the object at steps (["objects[1]", "objects[0]"]) in to_dict() data."""
     node: Any = {"objects": data.get("objects", [])}
     for step in steps:
         m = _OBJECT_PATH.fullmatch(step)
         members = node.get("objects") if isinstance(node, dict) else None
         if not m or not isinstance(members, list) or int(m.group(1)) >= len(members):
             raise SceneError(f"<edit>: {shown_name(section)}: no such object (objects[i], objects[i].objects[j], "
-                             f"then optionally .{', .'.join(_OBJECT_TABLES)})")
+                             f"then optionally .{', .'.join(_OBJECT_TABLES)}, .deform[j] or .domain[j])")
         node = members[int(m.group(1))]
-    return node.setdefault(table, {}) if table else node
+    return node
 
 
 def section_params(name: str) -> tuple[Param, ...]:
