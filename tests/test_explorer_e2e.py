@@ -298,3 +298,28 @@ def type_into(app, field: str, text: str) -> None:
 def centre(rect):
     x, y, w, h = rect
     return x + w / 2, y + h / 2
+
+
+def test_objects_are_hidden_copied_and_added_from_the_panel(explorers):
+    app = explorers(ROOT / "scenes" / "menger_and_sphere.toml")
+    opened = app.steady_scene()
+
+    x0, y0, _, h = app.reveal("object.objects[1].shown")
+    app.click(x0 + h / 2, y0 + h / 2)
+    hidden = app.steady_scene(opened, "the sphere to be hidden")
+    assert hidden["objects"][1].get("hidden") is True and hidden["camera"] == opened["camera"]
+    assert_shows_its_scene(app.screenshot())
+
+    app.click(*centre(app.reveal("object.objects[0].copy")))
+    copied = app.steady_scene(hidden, "the sponge to be copied")
+    assert [o.get("fractal", o.get("shape")) for o in copied["objects"]] == ["menger", "menger", "sphere"]
+
+    app.click(*centre(app.reveal("add.scene")))
+    app.click(*centre(app.widget("add.scene.shape.box")))
+    added = app.steady_scene(copied, "a box to be added")
+    assert added["objects"][-1]["shape"] == "box" and len(added["objects"]) == 4
+    assert_shows_its_scene(app.screenshot())
+
+    app.key("ctrl+z")
+    assert app.steady_scene(added, "undo to take the box away") == copied
+    assert app.close() == 0, app.text_output()

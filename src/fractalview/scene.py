@@ -109,6 +109,7 @@ class Scene:
         data = self.to_dict()
         data["fractal"], data["params"] = name, {}
         data.pop(HYBRID, None)
+        data.pop("objects", None)  # a scene of objects becomes that one fractal
         return scene_from_dict(data, "<edit>")
 
     def with_camera(self, **values: Any) -> Scene:

@@ -11,6 +11,7 @@ from pathlib import Path
 
 import glfw
 
+from .. import object_edits
 from ..files import OutputError
 from ..scene import Scene, SceneError
 from ..scene_io import load_scene, save_scene
@@ -64,7 +65,7 @@ class Actions:
                       glfw.KEY_R: ("reset_view",), glfw.KEY_F1: ("toggle_panel",),
                       glfw.KEY_O: ("mode", ORBIT if self.controller.mode == FLY else FLY)}.get(key)
             if key in DIGITS:
-                marks = self.bookmarks.for_fractal(self.scene.fractal)
+                marks = self.bookmarks.for_fractal(self.scene.label)
                 if DIGITS[key] <= len(marks):
                     action = ("goto", marks[DIGITS[key] - 1])
             if key in SPEED_KEYS:
@@ -84,6 +85,9 @@ class Actions:
                 glfw.set_window_title(self.window, self._title())
             elif kind == "effect":
                 self.scene = self.scene.with_effect(*args)
+            elif kind == "object":
+                self.scene = _object_edit(self.scene, *args)
+                glfw.set_window_title(self.window, self._title())
             elif kind == "mode":
                 self.controller.mode = args[0]
                 if args[0] == ORBIT:
@@ -113,7 +117,7 @@ class Actions:
             elif kind == "reset_view":
                 self._set_camera(self.home_camera)
             elif kind == "bookmark":
-                mark = self.bookmarks.add(args[0], self.scene.fractal, self.scene.camera)
+                mark = self.bookmarks.add(args[0], self.scene.label, self.scene.camera)
                 self.message = f"saved view {mark.name!r}"
             elif kind == "goto":
                 self._set_camera(args[0].camera)
@@ -191,6 +195,17 @@ class Actions:
             self.message = f"reloaded {', '.join(p.name for p in paths)}"
 
 
+OBJECT_EDITS = ("add_object", "remove_object", "duplicate_object", "move_object", "set_hidden", "set_operator",
+                "add_modifier", "remove_modifier", "set_material")
+
+
+def _object_edit(scene: Scene, verb: str, *args) -> Scene:
+    """A panel intent ("object", VERB, ...) as the object_edits function of that name."""
+    if verb not in OBJECT_EDITS:
+        raise SceneError(f"<edit>: {verb}: not an edit of the objects")
+    return getattr(object_edits, verb)(scene, *args)
+
+
 def user_path(text: str) -> Path:
     """A path typed into the panel or dropped on the window; ~ expands where it names a home."""
     try:
@@ -203,4 +218,4 @@ def save_path(scene: Scene, source: str | None) -> str:
     """Where Save writes by default: the opened .toml, else FRACTAL-view.toml here."""
     if source and source.endswith(".toml"):
         return source
-    return f"{scene.fractal}-view.toml"
+    return f"{scene.label}-view.toml"

@@ -127,7 +127,7 @@ class App(Actions):
         glfw.terminate()
 
     def _title(self) -> str:
-        return f"fractalview - {self.scene.fractal}" + (f" - {Path(self.source).name}" if self.source else "")
+        return f"fractalview - {self.scene.label}" + (f" - {Path(self.source).name}" if self.source else "")
 
     # --- the loop ---------------------------------------------------------------------------------------
 
@@ -299,7 +299,8 @@ class App(Actions):
         return glfw.get_framebuffer_size(self.window)
 
     def _distance(self, point) -> float:
-        key = (self.scene.fractal, repr(self.scene.params), repr(self.scene.hybrid), self.scene.quality["iterations"])
+        key = (self.scene.fractal, repr(self.scene.params), repr(self.scene.hybrid), repr(self.scene.objects),
+               self.scene.quality["iterations"])
         if self._distance_for is None or self._distance_for[0] != key:
             self._distance_for = (key, distance_function(self.scene))
         return self._distance_for[1](point)

@@ -16,6 +16,7 @@ from imgui_bundle import imgui
 from .. import catalog
 from ..declarations import Param
 from ..scene import CAMERA, HYBRID, SHADER_SECTIONS, section_params
+from . import objects_panel
 from .camera_controller import FLY, ORBIT
 from .widgets import Widgets
 
@@ -74,9 +75,14 @@ class Panel:
         if expanded:
             imgui.push_item_width(-imgui.get_window_width() * 0.38)
             self._status(app, intents)
-            self._fractal(app, intents)
-            self._hybrid(app, intents)
+            if app.scene.objects:
+                objects_panel.draw(self, app, intents)
+            else:
+                self._fractal(app, intents)
+                self._hybrid(app, intents)
             self._effects(app, intents)
+            if not app.scene.objects:
+                objects_panel.draw(self, app, intents)
             self._camera(app, intents)
             for name in SHADER_SECTIONS:
                 if name != "quality":
@@ -211,7 +217,7 @@ class Panel:
         if self.widgets.button("Save view (B)", "button.bookmark"):
             intents.append(("bookmark", self.fields.bookmark_name))
             self.fields.bookmark_name = ""
-        for i, mark in enumerate(app.bookmarks.for_fractal(app.scene.fractal)):
+        for i, mark in enumerate(app.bookmarks.for_fractal(app.scene.label)):
             if imgui.button(f"{i + 1}##go{i}"):
                 intents.append(("goto", mark))
             imgui.same_line()

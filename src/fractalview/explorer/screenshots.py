@@ -40,7 +40,7 @@ def write(folder: Path, colour: np.ndarray, scene: Scene, now: float | None = No
     except OSError as exc:
         raise OutputError(f"{folder}: cannot create the screenshots folder: {exc.strerror}") from None
     now = time.time() if now is None else now
-    stem = f"{scene.fractal}-{time.strftime('%Y%m%d-%H%M%S', time.localtime(now))}-{int(now * 1000) % 1000:03d}"
+    stem = f"{scene.label}-{time.strftime('%Y%m%d-%H%M%S', time.localtime(now))}-{int(now * 1000) % 1000:03d}"
     for n in range(1, 1000):
         path = folder / (stem + (f"-{n}" if n > 1 else "") + ".png")
         if os.path.lexists(path):  # a dangling link holds its name too

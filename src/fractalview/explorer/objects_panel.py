@@ -1,0 +1,133 @@
+"""The panel's view of a scene's objects: a section per object, nested for groups, with its
+parameters, transform, operator and k, material, deformations and domain operations, and buttons to
+hide, duplicate, move and remove it; at the end, a list to add a shape or a fractal. Everything is read
+from the declarations; what the user asks for goes back as intents:
+("object", VERB, PATH, ...) with VERB a function of fractalview.object_edits, and ("set", (TABLE,), KEY,
+VALUE) with TABLE an object path such as "objects[1].params".
+"""
+
+from __future__ import annotations
+
+from imgui_bundle import imgui
+
+from .. import catalog
+from ..scene_objects import MATERIAL, TRANSFORM
+
+DIM = imgui.ImVec4(0.7, 0.7, 0.7, 1.0)
+
+
+def draw(panel, app, intents: list[tuple]) -> None:
+    """The "Objects" section (open for a scene of objects; closed, to start one, for a fractal): `panel`
+    lends its widgets, its headers and its parameter widgets."""
+    flags = int(imgui.TreeNodeFlags_.default_open) if app.scene.objects else 0
+    if not panel._header("Objects", "objects", flags):
+        return
+    scene = app.scene
+    if not scene.objects:
+        imgui.text_colored(DIM, f"one fractal ({scene.fractal}); add an object to compose a scene")
+    for index, obj in enumerate(scene.objects):
+        _object(panel, obj, f"objects[{index}]", index, len(scene.objects), intents)
+    _adder(panel, "", intents)
+
+
+def _object(panel, obj, path: str, index: int, siblings: int, intents: list[tuple]) -> None:
+    label = obj.name or "group"
+    opened = imgui.tree_node_ex(f"{path}: {label}{' (hidden)' if obj.hidden else ''}##{path}",
+                                int(imgui.TreeNodeFlags_.default_open))
+    panel.widgets.record(f"object.{path}")
+    if not opened:
+        return
+    _tools(panel, obj, path, index, siblings, intents)
+    if index > 0:
+        _operator(panel, obj, path, intents)
+    unit = obj.unit()
+    if unit is not None:
+        if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
+            imgui.set_tooltip(unit.help)
+        panel._params(unit.params, obj.params, (f"{path}.params",), intents)
+    if imgui.tree_node(f"transform##{path}"):
+        panel._params(TRANSFORM.params, obj.transform, (f"{path}.transform",), intents)
+        imgui.tree_pop()
+    _material(panel, obj, path, intents)
+    for kind in ("domain", "deform"):
+        _modifiers(panel, obj, path, kind, intents)
+    if obj.kind == "group":
+        for i, member in enumerate(obj.objects):
+            _object(panel, member, f"{path}.objects[{i}]", i, len(obj.objects), intents)
+        _adder(panel, path, intents)
+    imgui.tree_pop()
+
+
+def _tools(panel, obj, path: str, index: int, siblings: int, intents: list[tuple]) -> None:
+    changed, shown = panel.widgets.checkbox(f"shown##{path}", not obj.hidden, f"object.{path}.shown",
+                                            "A hidden object is left out of the compiled program")
+    if changed:
+        intents.append(("object", "set_hidden", path, not shown))
+    for label, verb, args, enabled, tip in (("up", "move_object", (-1,), index > 0, "Earlier in the CSG order"),
+                                            ("down", "move_object", (1,), index < siblings - 1, "Later in the CSG order"),
+                                            ("copy", "duplicate_object", (), True, "Duplicate, moved along x"),
+                                            ("remove", "remove_object", (), siblings > 1, "")):
+        imgui.same_line()
+        imgui.begin_disabled(not enabled)
+        if panel.widgets.button(f"{label}##{path}", f"object.{path}.{label}", tip):
+            intents.append(("object", verb, path, *args))
+        imgui.end_disabled()
+
+
+def _operator(panel, obj, path: str, intents: list[tuple]) -> None:
+    operators = catalog.nodes("operator")
+    if imgui.begin_combo(f"op##{path}", obj.op):
+        for name, unit in operators.items():
+            chosen, _ = imgui.selectable(name, name == obj.op)
+            if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
+                imgui.set_tooltip(unit.help)
+            if chosen and name != obj.op:
+                intents.append(("object", "set_operator", path, name))
+        imgui.end_combo()
+    panel.widgets.record(f"object.{path}.op")
+    if obj.op in operators:
+        panel._params(operators[obj.op].params, obj.op_params, (path,), intents)
+
+
+def _material(panel, obj, path: str, intents: list[tuple]) -> None:
+    changed, own = panel.widgets.checkbox(f"own material##{path}", obj.material is not None,
+                                          f"object.{path}.material", "Else the group's, or the scene's colouring")
+    if changed:
+        intents.append(("object", "set_material", path, own))
+    if obj.material is not None:
+        panel._params(MATERIAL.params, obj.material, (f"{path}.material",), intents)
+
+
+def _modifiers(panel, obj, path: str, kind: str, intents: list[tuple]) -> None:
+    known = catalog.nodes(kind)
+    for j, modifier in enumerate(getattr(obj, kind)):
+        imgui.separator_text(f"{kind}: {modifier.type}")
+        if panel.widgets.button(f"drop##{path}.{kind}{j}", f"object.{path}.{kind}[{j}].drop"):
+            intents.append(("object", "remove_modifier", path, kind, j))
+        if modifier.type in known:
+            panel._params(known[modifier.type].params, modifier.params, (f"{path}.{kind}[{j}]",), intents)
+    if imgui.begin_combo(f"add {kind}##{path}", ""):
+        for name, unit in known.items():
+            chosen, _ = imgui.selectable(name, False)
+            if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
+                imgui.set_tooltip(unit.help)
+            if chosen:
+                intents.append(("object", "add_modifier", path, kind, name))
+        imgui.end_combo()
+
+
+def _adder(panel, group: str, intents: list[tuple]) -> None:
+    """A list of every shape and fractal: the one picked joins the scene (or the group) by union."""
+    where = group or "scene"
+    if imgui.begin_combo(f"add object##{where}", ""):
+        for kind, units in (("shape", catalog.nodes("shape")), ("fractal", catalog.fractals())):
+            imgui.separator_text(f"{kind}s")
+            for name, unit in units.items():
+                chosen, _ = imgui.selectable(f"{name}##add.{kind}", False)
+                panel.widgets.record(f"add.{where}.{kind}.{name}")
+                if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
+                    imgui.set_tooltip(unit.help)
+                if chosen:
+                    intents.append(("object", "add_object", kind, name, group))
+        imgui.end_combo()
+    panel.widgets.record(f"add.{where}")
