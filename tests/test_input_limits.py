@@ -304,16 +304,30 @@ def test_ctrl_c_at_any_moment_is_quiet():
     subprocess.run(command, capture_output=True, timeout=60, check=True)
     whole = time.perf_counter() - start
     endings = set()
-    for step in range(24):
+
+    def interrupted_after(delay: float) -> int:
         child = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-        time.sleep(whole * step / 24)
+        time.sleep(delay)
         child.send_signal(signal.SIGINT)
         _, stderr = child.communicate(timeout=60)
         assert not _own_frames(stderr), stderr
         if "Traceback" not in stderr:
             assert stderr == "" and child.returncode in (0, 130, -signal.SIGINT), (child.returncode, stderr)
         endings.add(child.returncode)
-    assert 130 in endings  # some of them reached fractalview's imports and main, not only the interpreter's start
+        return child.returncode
+
+    for step in range(24):  # moments spread over a whole run
+        interrupted_after(whole * step / 24)
+    # Some must reach fractalview's imports and main, not only the interpreter's start. On a loaded machine
+    # one run's length says little of the next's: search for that moment, earlier after a run that
+    # finished first, later after one the interpreter ended.
+    delay = whole / 2
+    for _ in range(60):
+        if 130 in endings:
+            break
+        status = interrupted_after(delay)
+        delay *= 0.7 if status == 0 else 1.25
+    assert 130 in endings, endings
 
 
 # --- 6. SIGTERM and SIGHUP leave nothing behind --------------------------------------------------------
