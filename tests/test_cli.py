@@ -92,3 +92,16 @@ def test_output_must_be_a_png_and_counts_positive(tmp_path):
     assert result.returncode == 2 and "--runs: expected a whole number of at least 1" in result.stderr
     result = run("bench", "accuracy", "--fractal", "nope", "--out", tmp_path)
     assert result.returncode == 2 and "unknown fractal 'nope'" in result.stderr
+
+
+def test_bench_objects_and_scenes_against_a_baseline_write_their_tables(tmp_path):
+    result = run("bench", "objects", "--size", "16x16", "--runs", "1", "--out", tmp_path)
+    assert result.returncode == 0, result.stderr
+    report = (tmp_path / "objects.md").read_text()
+    assert "## menger_and_sphere" in report and "| objects[1] | sphere, smooth_union |" in report
+    result = run("bench", "scenes", "--size", "16x16", "--runs", "1", "--baseline", ROOT / "shaders", "--out", tmp_path)
+    assert result.returncode == 0, result.stderr
+    row = next(line for line in (tmp_path / "scenes.md").read_text().splitlines() if line.startswith("| menger |"))
+    assert float(row.split("|")[5]) > 0  # the ratio against the same shaders: about 1
+    result = run("bench", "scenes", "--baseline", tmp_path, "--out", tmp_path)
+    assert result.returncode == 2 and "is not a shaders/ folder" in result.stderr

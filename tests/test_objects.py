@@ -234,3 +234,9 @@ def test_a_smooth_unions_fillet_widens_the_bound_by_a_quarter_of_k(renderer):
     spheres[1].update(op="union")
     del spheres[1]["k"]
     assert renderer.probe_bound(scene_of_objects(*spheres)) == pytest.approx(2.5)
+
+
+def test_a_scene_whose_objects_are_all_hidden_shows_the_sky(renderer):
+    scene = scene_of_objects({"shape": "sphere", "hidden": True})
+    frame = renderer.render(scene, 8, 8)
+    assert not frame.hit.any() and np.isfinite(frame.color).all()

@@ -246,8 +246,9 @@ def _bench(argv: list[str]) -> int:
     from .scene import SceneError
 
     parser = argparse.ArgumentParser(prog="fractalview bench", description="Measure what quality costs.")
-    parser.add_argument("which", choices=["scenes", "effects", "accuracy", "zoom", "mesh"],
-                        help="scenes: every scene's render time; effects: each effect alone against the bare scene; accuracy: every quality knob "
+    parser.add_argument("which", choices=["scenes", "objects", "effects", "accuracy", "zoom", "mesh"],
+                        help="scenes: every scene's render time; objects: each scene of objects and what each "
+                             "object costs; effects: each effect alone against the bare scene; accuracy: every quality knob "
                              "swept against a converged reference; zoom: float against double in a deep zoom; "
                              "mesh: the ray-marched Menger sponge against a triangle mesh of it")
     parser.add_argument("--fractal", action="append", help="only this fractal (repeatable)")
@@ -256,14 +257,23 @@ def _bench(argv: list[str]) -> int:
     parser.add_argument("--runs", type=_positive, default=None, help="timed frames per variant, median (default 5)")
     parser.add_argument("--full", action="store_true", help="accuracy: a wider sweep (takes longer)")
     parser.add_argument("--out", type=Path, default=Path("docs"), help="folder for the report (default docs/)")
+    parser.add_argument("--baseline", type=Path, metavar="DIR",
+                        help="scenes: also draw the one-fractal scenes from this shaders/ folder (another version), "
+                             "alternating frames, and give the ratio")
     args = parser.parse_args(argv)
+    if args.baseline is not None and not (args.baseline / "core" / "main.glsl").is_file():
+        raise SceneError(f"--baseline: {args.baseline} is not a shaders/ folder (no core/main.glsl in it)")
     unknown = [f for f in args.fractal or [] if f not in catalog.fractals()]
     if unknown:
         raise SceneError(f"--fractal: unknown fractal {unknown[0]!r} (known: {', '.join(catalog.fractals())})")
     if args.which == "scenes":
         from .bench import scenes
 
-        return scenes.run(args.out, *(args.size or (1280, 720)), args.runs or 5)
+        return scenes.run(args.out, *(args.size or (1280, 720)), args.runs or 5, args.baseline)
+    if args.which == "objects":
+        from .bench import objects
+
+        return objects.run(args.out, *(args.size or (640, 360)), args.runs or 5)
     if args.which == "mesh":
         from .bench import mesh
 

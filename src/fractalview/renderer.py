@@ -21,8 +21,11 @@ ProgressCallback = Callable[[int, int], None]
 
 
 class Renderer:
-    def __init__(self, ctx: moderngl.Context | None = None):
+    def __init__(self, ctx: moderngl.Context | None = None, library: str | None = None):
+        """`library`: compose every program from this shaders/ folder instead of the package's (the
+        scenes benchmark's baseline, an earlier version of the shaders)."""
         self.ctx = ctx or get_context()
+        self.library = library
         self._programs: dict[str, tuple[moderngl.Program, moderngl.VertexArray]] = {}
         self._targets: dict[tuple, moderngl.Framebuffer] = {}
         self.compilations = 0  # programs compiled so far: a slider drag must not add to this
@@ -30,7 +33,7 @@ class Renderer:
     # --- programs -------------------------------------------------------------------------------
 
     def program(self, scene: Scene, entry: str = "core/main.glsl") -> tuple[moderngl.Program, moderngl.VertexArray]:
-        source = fragment_source(scene, entry)
+        source = fragment_source(scene, entry, self.library)
         cached = self._programs.get(source.key)
         if cached is None:
             try:

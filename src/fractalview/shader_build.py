@@ -11,6 +11,7 @@ import functools
 import hashlib
 import re
 from dataclasses import dataclass
+from pathlib import Path
 
 from . import catalog, tree_build
 from .preprocessor import Composed, compose
@@ -85,32 +86,34 @@ def structure_key(scene) -> tuple:
             tuple(structural_defines(scene)))
 
 
-def fragment_source(scene, entry: str = "core/main.glsl") -> FragmentSource:
+def fragment_source(scene, entry: str = "core/main.glsl", library: str | None = None) -> FragmentSource:
     """The composed fragment shader; `entry` is the file holding main() (core/probe.glsl: the DE probe).
-    Composed once per structure until the shaders are reloaded (catalog.reload): a draw reads no files."""
-    return _composed(*structure_key(scene), entry)
+    Composed once per structure until the shaders are reloaded (catalog.reload): a draw reads no files.
+    `library` is another shaders/ folder to compose from (a benchmark's baseline: an earlier version)."""
+    return _composed(*structure_key(scene), entry, library)
 
 
 @functools.cache
 def _composed(fractal: str | None, formula: str | None, tree: tuple, effects: tuple[str, ...],
-              defines: tuple[str, ...], entry: str) -> FragmentSource:
+              defines: tuple[str, ...], entry: str, library: str | None = None) -> FragmentSource:
     lines = [GLSL_VERSION]
     if "QUALITY_PRECISION_DOUBLE" in defines:
         lines.append("#extension GL_ARB_gpu_shader_fp64 : require")
     lines.append('#include "core/prelude.glsl"')
-    if tree:
+    if fractal is None:  # a scene of objects (all of them hidden, maybe: then it is empty)
         lines += ['#include "core/scene_tree.glsl"'] + tree_build.includes(tree) + [tree_build.glue(tree)]
     else:
         lines.append(f'#include "fractals/{fractal}.glsl"')
     if formula:
         lines += [f'#include "fractals/{formula}.glsl"', '#include "core/hybrid.glsl"',
                   _HYBRID_GLUE.format(first=fractal, second=formula)]
-    elif not tree:
+    elif fractal is not None:
         lines.append(_GLUE.format(name=fractal))
     lines.append('#include "core/library.glsl"')
     lines += [f'#include "effects/{name}.glsl"' for name in effects]
     lines.append(f'#include "{entry}"')
-    composed = compose("\n".join(lines) + "\n", "<scene>", _load, dict.fromkeys(defines))
+    load = _load if library is None else functools.partial(_load_from, Path(library))
+    composed = compose("\n".join(lines) + "\n", "<scene>", load, dict.fromkeys(defines))
     files = tuple(name if name.startswith("<") else f"shaders/{name}" for name in composed.files)
     return FragmentSource(Composed(composed.source, files), defines)
 
@@ -126,6 +129,13 @@ def vertex_source() -> str:
 
 def _load(name: str) -> str:
     return catalog.read_shader(name)
+
+
+def _load_from(folder: Path, name: str) -> str:
+    path = folder / name
+    if not path.is_file():
+        raise FileNotFoundError(name)
+    return path.read_text()
 
 
 # Mesa prints "0:12(5): error: ..."; NVIDIA "0(12) : error ..."; both put the source-string number first.
