@@ -105,3 +105,11 @@ def test_bench_objects_and_scenes_against_a_baseline_write_their_tables(tmp_path
     assert float(row.split("|")[5]) > 0  # the ratio against the same shaders: about 1
     result = run("bench", "scenes", "--baseline", tmp_path, "--out", tmp_path)
     assert result.returncode == 2 and "is not a shaders/ folder" in result.stderr
+
+
+def test_render_refuses_a_dangling_link_before_rendering(tmp_path):
+    link = tmp_path / "out.png"
+    link.symlink_to(tmp_path / "elsewhere.png")
+    result = run("render", ROOT / "scenes/menger.toml", "-o", link, "--size", "4096x4096")
+    assert result.returncode == 2 and "already exists" in result.stderr and "rendering" not in result.stderr
+    assert link.is_symlink() and not (tmp_path / "elsewhere.png").exists()

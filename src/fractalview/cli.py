@@ -163,14 +163,18 @@ def _render(argv: list[str]) -> int:
     from . import load_scene, render, save_png
     from .presets import with_preset
 
+    import os
+
+    from .messages import shown_source
+
     if Path(args.output).suffix.lower() != ".png":
-        raise OutputError(f"{args.output}: the output is a PNG; give it a .png name")
+        raise OutputError(f"{shown_source(args.output)}: the output is a PNG; give it a .png name")
     scene = load_scene(args.scene)
     if args.quality:
         scene = with_preset(scene, args.quality)
     output = Path(args.output)
-    if output.exists() and not args.overwrite:  # fail before the render, not after it
-        raise OutputError(f"{output}: already exists (pass --overwrite to replace it)")
+    if os.path.lexists(output) and not args.overwrite:  # fail before the render, not after it (a dangling link too)
+        raise OutputError(f"{shown_source(output)}: already exists (pass --overwrite to replace it)")
     width, height = args.size
     with _progress_bar(f"rendering {width}x{height}") as progress:
         frame = render(scene, width, height, progress=progress)
