@@ -44,3 +44,20 @@ def assert_finite_frame(frame) -> None:
     assert not np.isnan(frame.depth).any(), "NaN in depth"
     assert np.isfinite(frame.depth[frame.hit]).all()
     assert np.isfinite(frame.normal).all(), "NaN/Inf in normals"
+
+
+class RecordingParams(dict):
+    """A params table that remembers which keys were read: a reference module must read every key its
+    GLSL file declares."""
+
+    def __init__(self, values):
+        super().__init__(values)
+        self.read = set()
+
+    def __getitem__(self, key):
+        self.read.add(key)
+        return super().__getitem__(key)
+
+    def get(self, key, default=None):
+        self.read.add(key)
+        return super().get(key, default)

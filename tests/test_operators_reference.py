@@ -21,6 +21,7 @@ import pytest
 
 from fractalview.declarations import parse_unit
 from fractalview.paths import shaders_dir
+from conftest import RecordingParams
 
 KINDS = {"operators": "operator", "deform": "deform", "domain": "domain"}
 REFERENCE = "fractalview.reference"
@@ -151,22 +152,6 @@ def slope(f, radius, rng, pairs=200_000):
     return float((np.abs(f(p) - f(q)) / np.linalg.norm(p - q, axis=1)).max())
 
 
-class Recording(dict):
-    """A params mapping that remembers which keys were read."""
-
-    def __init__(self, values):
-        super().__init__(values)
-        self.read = set()
-
-    def __getitem__(self, key):
-        self.read.add(key)
-        return super().__getitem__(key)
-
-    def get(self, key, default=None):
-        self.read.add(key)
-        return super().get(key, default)
-
-
 # --- every file, every kind ---------------------------------------------------------------------------
 
 @pytest.mark.parametrize("folder", KINDS)
@@ -178,7 +163,7 @@ def test_each_file_has_a_reference_and_each_reference_a_file(folder):
 @pytest.mark.parametrize("folder,name", NODES)
 def test_every_declared_parameter_is_read_by_the_reference(folder, name):
     ref, u = module(folder, name), unit(folder, name)
-    values = Recording(u.defaults())
+    values = RecordingParams(u.defaults())
     points = np.random.default_rng(0).uniform(-2, 2, (16, 3))
     if folder == "operators":
         ref.op(points[:, 0], points[:, 1], values)

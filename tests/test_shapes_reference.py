@@ -21,6 +21,7 @@ import pytest
 from fractalview.declarations import parse_unit
 from fractalview.paths import shaders_dir
 from fractalview.reference import shapes as shapes_package
+from conftest import RecordingParams
 
 SHAPES = shaders_dir() / "shapes"
 REFERENCES = Path(shapes_package.__file__).parent
@@ -93,21 +94,9 @@ def test_every_global_name_carries_the_prefix(name):
     assert not re.search(r"^\s*(?:struct|in|out)\s", text, re.M)
 
 
-class _Reads(dict):
-    """A params table that remembers which keys were read."""
-
-    def __init__(self, values):
-        super().__init__(values)
-        self.read = set()
-
-    def __getitem__(self, key):
-        self.read.add(key)
-        return super().__getitem__(key)
-
-
 @pytest.mark.parametrize("name", shape_names())
 def test_reference_reads_every_declared_param(name):
-    params = _Reads(unit(name).defaults())
+    params = RecordingParams(unit(name).defaults())
     module(name).de(np.zeros((4, 3)), params)
     assert params.read == set(params), f"de() ignores {sorted(set(params) - params.read)}"
 
