@@ -27,7 +27,7 @@ from fractalview.scene import CAMERA, HYBRID, SHADER_SECTIONS, SceneError, secti
 from fractalview.scene_io import PNG_SCENE_KEY
 from conftest import assert_finite_frame, scene_of
 
-CASES = settings(max_examples=int(os.environ.get("FRACTALVIEW_FUZZ_CASES", 120)), deadline=None,
+CASES = settings(max_examples=int(os.environ.get("FRACTALVIEW_FUZZ_CASES", 200)), deadline=None,
                  suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 TRIED = {"accepted": 0, "refused": 0}
 
