@@ -5,8 +5,7 @@ import re
 import pytest
 
 from fractalview import catalog
-from fractalview.paths import shaders_dir
-from fractalview.shader_build import fragment_source
+from fractalview.shader_build import effect_stages, fragment_source
 from conftest import scene_of
 
 
@@ -50,13 +49,14 @@ def test_normal_estimator_is_compile_time():
     assert tetra.key != central.key
 
 
-def test_every_effect_is_wired_into_main():
-    main = (shaders_dir() / "core/main.glsl").read_text()
+def test_every_effect_is_wired_into_its_stage_hooks():
     for name, unit in catalog.effects().items():
-        text = (shaders_dir() / unit.path).read_text()
-        hooked = re.search(r"#define (HAS_\w+)", text)
-        token = hooked.group(1) if hooked else f"FX_{name.upper()}"
-        assert f"#ifdef {token}" in main, f"{name} is never called from core/main.glsl"
+        stages = effect_stages(unit)
+        assert stages, f"{name} declares no stage: nothing would ever call it"
+        text = fragment_source(bare().with_effect(name, True)).text
+        for stage in stages:
+            hook = re.search(rf"^#define STAGE_{stage.upper()}\(.*$", text, re.M)
+            assert hook and f"{name}_{stage}(" in hook.group(0), f"{name} is never called at {stage}"
 
 
 def test_only_the_scenes_fractal_is_compiled():

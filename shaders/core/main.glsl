@@ -1,5 +1,6 @@
-// Per-pixel entry point. Each effect appears here only inside its own #ifdef, so an effect the scene
-// does not ask for is not in the program at all.
+// Per-pixel entry point. It names no effect: each stage is a hook, STAGE_<STAGE>(...), that the shader
+// builder writes from the effects the scene asks for (the identity when none has that stage), so an
+// effect the scene does not ask for is not in the program at all. See shaders/CONTRACT.md, "Effects".
 layout(location = 0) out vec4 out_colour; // sRGB colour
 layout(location = 1) out vec4 out_aux;    // ray length (-1 on a miss), steps, DE evaluations, iterations
 layout(location = 2) out vec4 out_normal; // surface normal (0 on a miss)
@@ -16,36 +17,18 @@ void main() {
         n = surface_normal(h.p, h.t, rd);
         stages.y = float(g_de_evals) - stages.x;
         g_material = material_at(vec3(h.p));
-        vec3 albedo = g_material.base;
-#ifdef HAS_SURFACE_COLOUR
-        albedo = surface_colour(h.orbit);
-#endif
-        float visibility = 1.0;
-#ifdef HAS_SHADOWS
-        visibility = light_visibility(h.p, n, sun_direction(), h.t);
-#endif
+        vec3 albedo = STAGE_SURFACE_COLOUR(g_material.base, h, n);
+        vec3 l = sun_direction();
+        float visibility = STAGE_VISIBILITY(h.p, n, l, h.t);
         stages.z = float(g_de_evals) - stages.x - stages.y;
-        float occlusion = 1.0;
-#ifdef FX_AO
-        occlusion *= ao_sampled(h, n);
-#endif
-#ifdef FX_AO_STEPS
-        occlusion *= ao_from_steps(h.steps);
-#endif
+        float occlusion = STAGE_OCCLUSION(h, n);
         stages.w = float(g_de_evals) - stages.x - stages.y - stages.z;
         colour = shade(albedo, g_material.specular, n, -rd, visibility, occlusion);
-#ifdef FX_FOG
-        colour = apply_fog(colour, float(h.t));
-#endif
+        colour = STAGE_AFTER_HIT(colour, h);
     } else {
         colour = sky(rd);
     }
-#ifdef FX_GLOW
-    colour = apply_glow(colour, h.closest);
-#endif
-#ifdef FX_STEP_TINT
-    colour = apply_step_tint(colour, h.steps);
-#endif
+    colour = STAGE_AFTER_FRAME(colour, h);
     out_colour = vec4(encode_srgb(colour), 1.0);
     out_aux = vec4(h.hit ? float(h.t) : -1.0, float(h.steps), float(g_de_evals), float(g_fractal_iterations));
     out_normal = vec4(n, 0.0);

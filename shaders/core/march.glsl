@@ -7,9 +7,14 @@ struct Hit {
     vec3r p;       // the hit point
     real d;        // the DE there (under the hit epsilon, not zero: surface effects offset by it)
     int steps;     // DE evaluations on the primary ray
-    float closest; // smallest DE / t seen along the ray (angular closest approach, for glow)
+    float closest; // smallest DE / t seen along the ray (angular closest approach; SAFE_HUGE unless a
+                   // march_step effect keeps it)
     Orbit orbit;   // the orbit at the hit, for colouring
 };
+
+// The march_step stage is called in march(), before the effects' files are included (after the library,
+// so that they may use all of it): the builder writes their prototypes here (see shaders/CONTRACT.md).
+STAGE_MARCH_STEP_PROTOTYPES
 
 // The part of the ray worth marching: inside the bounding sphere (unless disabled, or the scene is
 // unbounded: scene_bound() < 0, as for an infinite repetition) and max_distance.
@@ -59,9 +64,7 @@ Hit march(vec3r ro, vec3 rd) {
         }
         previous_d = abs(d);
         real eps = max(footprint * (t0 + t), float_resolution(p));
-#ifdef FX_GLOW
-        h.closest = min(h.closest, float(max(d, 0.0) / max(t0 + t, eps)));
-#endif
+        STAGE_MARCH_STEP(h, t0 + t, d, eps);
         if (!overshot && d < eps) break;
         t += step_length;
         if (t > t_end) {

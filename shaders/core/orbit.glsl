@@ -3,12 +3,12 @@ struct Orbit {
     int iterations;  // iterations run
     float radius;    // |z| when the iteration stopped
     float degree;    // growth exponent of the map (2 for z^2 + c), for smooth iteration counts
-    float trap;      // smallest orbit-trap distance seen (only kept when orbit-trap colouring is on)
+    float trap;      // smallest orbit-trap distance seen (SAFE_HUGE unless an orbit_step effect keeps it)
 };
 
-#ifdef FX_ORBIT_TRAP
-float orbit_trap_distance(vec3 z); // defined in effects/orbit_trap.glsl
-#endif
+// The orbit_step stage is called below, but the effects' files are included after the library (so that
+// they may use all of it): the builder writes their prototypes here (see shaders/CONTRACT.md).
+STAGE_ORBIT_STEP_PROTOTYPES
 
 int g_fractal_iterations = 0; // every iteration of every DE evaluation of this pixel (an AOV)
 
@@ -21,7 +21,5 @@ void orbit_step(inout Orbit orbit, vec3 z) {
     orbit.iterations += 1;
     g_fractal_iterations += 1;
     orbit.radius = length(z);
-#ifdef FX_ORBIT_TRAP
-    orbit.trap = min(orbit.trap, orbit_trap_distance(z));
-#endif
+    STAGE_ORBIT_STEP(orbit, z);
 }

@@ -1,7 +1,6 @@
-// @effect excludes=soft_shadows "Hard shadows from the sun: one shadow ray per lit pixel"
+// @effect stage=visibility excludes=soft_shadows "Hard shadows from the sun: one shadow ray per lit pixel"
 #include "core/shadow_march.glsl"
-#define HAS_SHADOWS
 
-float light_visibility(vec3r p, vec3 n, vec3 l, real t) {
+float hard_shadows_visibility(vec3r p, vec3 n, vec3 l, real t) {
     return shadow_march(p, n, l, 0.0, t);
 }

@@ -1,5 +1,4 @@
-// @effect excludes=iteration_colour "Orbit-trap colouring: colour by how close the orbit came to a shape"
-#define HAS_SURFACE_COLOUR
+// @effect stage=orbit_step,surface_colour excludes=iteration_colour "Orbit-trap colouring: colour by how close the orbit came to a shape"
 uniform int orbit_trap_shape;    // @param choices=point|line|circle|cross default=point "Trap shape"
 uniform vec3 orbit_trap_centre;  // @param min=-4 max=4 default=0,0,0 "Trap position"
 uniform float orbit_trap_radius; // @param min=0 max=4 default=1 "Radius of the circle trap"
@@ -15,6 +14,11 @@ float orbit_trap_distance(vec3 z) {
     return min(length(q.yz), length(q.xy));
 }
 
-vec3 surface_colour(Orbit orbit) {
-    return palette(orbit_trap_scale * orbit.trap);
+// Each iteration of the fractal: the closest the orbit has come to the trap.
+void orbit_trap_orbit_step(inout Orbit orbit, vec3 z) {
+    orbit.trap = min(orbit.trap, orbit_trap_distance(z));
+}
+
+vec3 orbit_trap_surface_colour(Hit h, vec3 n) {
+    return palette(orbit_trap_scale * h.orbit.trap);
 }

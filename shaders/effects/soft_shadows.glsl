@@ -1,8 +1,7 @@
-// @effect excludes=hard_shadows "Soft shadows with a penumbra: min(k d / t) along the shadow ray"
+// @effect stage=visibility excludes=hard_shadows "Soft shadows with a penumbra: min(k d / t) along the shadow ray"
 #include "core/shadow_march.glsl"
-#define HAS_SHADOWS
 uniform float soft_shadows_k; // @param min=1 max=256 default=16 "Penumbra factor k: larger is sharper"
 
-float light_visibility(vec3r p, vec3 n, vec3 l, real t) {
+float soft_shadows_visibility(vec3r p, vec3 n, vec3 l, real t) {
     return shadow_march(p, n, l, soft_shadows_k, t);
 }

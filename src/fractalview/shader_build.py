@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from . import catalog, tree_build
+from .declarations import Unit, parse_unit
 from .preprocessor import Composed, compose
 
 GLSL_VERSION = "#version 330 core"
@@ -65,7 +66,9 @@ class FragmentSource:
 
 
 def structural_defines(scene) -> dict[str, None]:
-    """The #defines a scene implies: FX_<EFFECT> for each effect, <SECTION>_<OPTION>_<CHOICE> for options."""
+    """The #defines a scene implies: FX_<EFFECT> for each effect, <SECTION>_<OPTION>_<CHOICE> for options.
+    No file in shaders/ reads FX_<EFFECT> (the core calls effects through stage hooks: stage_defines);
+    it stays so that `bench scenes --baseline` can draw from a shaders/ folder older than the hooks."""
     defines: dict[str, None] = {}
     for name in sorted(scene.effects):
         defines[f"FX_{name.upper()}"] = None
@@ -77,6 +80,84 @@ def structural_defines(scene) -> dict[str, None]:
             if param.define_prefix:
                 defines[param.define_prefix + str(values[param.key]).upper()] = None
     return defines
+
+
+@dataclass(frozen=True)
+class Stage:
+    """A join in the core that effects hook into. An effect declaring it (`// @effect stage=NAME`)
+    provides `<returns> <effect>_<NAME>(<params>)`; the core calls the hook STAGE_<NAME>(...).
+
+    combine: "product" multiplies the effects' values (1.0 without any); "replace" gives the one effect's
+    value instead of the hook's first argument (two are refused); "chain" passes the hook's first argument
+    through each effect in file-name order; "each" is a statement calling every effect in file-name order."""
+
+    returns: str
+    params: str  # the effect function's parameters, as GLSL declares them
+    combine: str
+
+    @property
+    def arguments(self) -> list[str]:
+        return [param.split()[-1] for param in self.params.split(",")]
+
+
+# The stages of shaders/CONTRACT.md ("Effects"). Python knows the stages; it names no effect.
+STAGES = {
+    "surface_colour": Stage("vec3", "Hit h, vec3 n", "replace"),
+    "visibility": Stage("float", "vec3r p, vec3 n, vec3 l, real t", "product"),
+    "occlusion": Stage("float", "Hit h, vec3 n", "product"),
+    "after_hit": Stage("vec3", "vec3 colour, Hit h", "chain"),
+    "after_frame": Stage("vec3", "vec3 colour, Hit h", "chain"),
+    "march_step": Stage("void", "inout Hit h, real t, real d, real eps", "each"),
+    "orbit_step": Stage("void", "inout Orbit orbit, vec3 z", "each"),
+}
+
+
+def effect_stages(unit: Unit) -> list[str]:
+    """The stages an effect file declares in its header (`stage=a,b`), each one of STAGES."""
+    stages = [stage for stage in unit.attrs.get("stage", "").split(",") if stage]
+    for stage in stages:
+        if stage not in STAGES:
+            raise ShaderError(f"shaders/{unit.path}: unknown stage {stage!r} (known: {', '.join(STAGES)})")
+    return stages
+
+
+def stage_defines(effects: dict[str, Unit]) -> dict[str, str | None]:
+    """For each stage, the hook STAGE_<STAGE>(...) calling those of `effects` (the scene's, name -> unit)
+    that declare it, in file-name order and combined by the stage's rule, and STAGE_<STAGE>_PROTOTYPES,
+    their declarations, for a core file that calls the hook before the effects' files are included."""
+    defines: dict[str, str | None] = {}
+    for stage, spec in STAGES.items():
+        names = [name for name in sorted(effects) if stage in effect_stages(effects[name])]
+        args = spec.arguments
+        calls = [f"{name}_{stage}({', '.join(args)})" for name in names]
+        hook_args = args
+        if spec.combine == "product":
+            body = f"({' * '.join(['1.0'] + calls)})" if calls else "1.0"
+        elif spec.combine == "replace":
+            if len(names) > 1:
+                raise ShaderError(f"effects {' and '.join(names)} both provide {stage}: "
+                                  "each must exclude the others (`// @effect excludes=...`)")
+            hook_args = ["value"] + args
+            body = calls[0] if calls else "(value)"
+        elif spec.combine == "chain":
+            body = args[0]
+            for name in names:
+                body = f"{name}_{stage}({', '.join([body] + args[1:])})"
+            body = body if names else f"({body})"
+        else:  # each
+            body = f"{{ {' '.join(call + ';' for call in calls)} }}" if calls else None
+        defines[f"STAGE_{stage.upper()}({', '.join(hook_args)})"] = body
+        prototypes = " ".join(f"{spec.returns} {name}_{stage}({spec.params});" for name in names)
+        defines[f"STAGE_{stage.upper()}_PROTOTYPES"] = prototypes or None
+    return defines
+
+
+def _effect_units(library: str | None) -> dict[str, Unit]:
+    """The effect files' declarations: the catalog's, or those of another shaders/ folder."""
+    if library is None:
+        return catalog.effects()
+    paths = sorted((Path(library) / "effects").glob("*.glsl"))
+    return {path.stem: parse_unit(path.read_text(), "effect", path.stem, f"effects/{path.name}") for path in paths}
 
 
 def structure_key(scene) -> tuple:
@@ -113,7 +194,9 @@ def _composed(fractal: str | None, formula: str | None, tree: tuple, effects: tu
     lines += [f'#include "effects/{name}.glsl"' for name in effects]
     lines.append(f'#include "{entry}"')
     load = _load if library is None else functools.partial(_load_from, Path(library))
-    composed = compose("\n".join(lines) + "\n", "<scene>", load, dict.fromkeys(defines))
+    units = _effect_units(library)
+    hooks = stage_defines({name: units[name] for name in effects if name in units})
+    composed = compose("\n".join(lines) + "\n", "<scene>", load, {**dict.fromkeys(defines), **hooks})
     files = tuple(name if name.startswith("<") else f"shaders/{name}" for name in composed.files)
     return FragmentSource(Composed(composed.source, files), defines)
 
