@@ -142,11 +142,11 @@ def test_shown_name():
 
 # --- 3. a hybrid of a formula with itself -----------------------------------------------------------------
 
-@pytest.mark.parametrize("formula", ["mandelbulb", "mandelbox"])
-def test_a_hybrid_of_a_formula_with_itself_is_refused(formula):
-    message = refused_toml(f'fractal = "{formula}"\n[hybrid]\nformula = "{formula}"\n', "[hybrid] formula",
-                           f"'{formula}' is also the first formula")
-    assert "two different formulas" in message
+@pytest.mark.parametrize("formula, key", [("mandelbulb", "power"), ("mandelbox", "scale")])
+def test_a_hybrid_of_a_formula_with_itself_gives_each_slot_its_own_parameters(formula, key):
+    scene = scene_from_toml(f'fractal = "{formula}"\n[hybrid]\nformula = "{formula}"\n', "m.toml")
+    edited = scene.edited("hybrid.slots[1].params", key, 2.5)
+    assert edited.hybrid["slots"][1]["params"][key] == 2.5 and edited.params[key] == scene.params[key] != 2.5
 
 
 # --- 4. camera values too large to square -------------------------------------------------------------------
@@ -199,9 +199,9 @@ def test_scene_from_dict_wants_a_table(data):
 def test_hybrid_edits_need_a_hybrid(hybrid):
     plain = hybrid.with_fractal("mandelbulb")
     refused(lambda: plain.edited("hybrid", "bound", 3.0), "<edit>: [hybrid]", "no hybrid")
-    refused(lambda: plain.edited("hybrid.params", "power", 3.0), "<edit>: [hybrid.params]", "no hybrid")
+    refused(lambda: plain.edited("hybrid.slots[1].params", "power", 3.0), "<edit>: [hybrid.slots[1].params]", "no hybrid")
     assert hybrid.edited("hybrid", "bound", 3.0).hybrid["bound"] == 3.0
-    assert hybrid.edited("hybrid.params", "power", 6.0).hybrid["params"]["power"] == 6.0
+    assert hybrid.edited("hybrid.slots[1].params", "power", 6.0).hybrid["slots"][1]["params"]["power"] == 6.0
     assert hybrid.with_effect("ao", 1).effects["ao"] == catalog.effects()["ao"].defaults()
 
 
@@ -224,8 +224,8 @@ def mutations(scene):
         "effects[ao][samples] =": lambda: scene.effects["ao"].__setitem__("samples", 0),
         "effects.pop": lambda: scene.effects.pop("ao"),
         "hybrid[bound] =": lambda: scene.hybrid.__setitem__("bound", -1.0),
-        "hybrid[params][power] =": lambda: scene.hybrid["params"].__setitem__("power", float("nan")),
-        "hybrid[params].update": lambda: scene.hybrid["params"].update(power=1.0),
+        "hybrid[params][power] =": lambda: scene.hybrid["slots"][1]["params"].__setitem__("power", float("nan")),
+        "hybrid[params].update": lambda: scene.hybrid["slots"][1]["params"].update(power=1.0),
     }
 
 
@@ -259,7 +259,7 @@ def test_a_scene_pickles_copies_and_compares_with_plain_dicts(full):
     for other in (pickle.loads(pickle.dumps(full)), copy.deepcopy(full), copy.copy(full)):
         assert other == full and hash(other) == hash(full)
         with pytest.raises(TypeError):
-            other.hybrid["params"]["power"] = 1.0
+            other.hybrid["slots"][1]["params"]["power"] = 1.0
     assert full.params == dict(full.params) and dict(full.params) == full.params
     assert full.effects == {name: dict(values) for name, values in full.effects.items()}
     assert {**full.camera, "fov": 30.0}["fov"] == 30.0
@@ -268,7 +268,7 @@ def test_a_scene_pickles_copies_and_compares_with_plain_dicts(full):
 def test_to_dict_is_still_plain_and_mutable(full):
     data = full.to_dict()
     for table in (data["params"], data["camera"], data["effects"], data["effects"]["ao"], data["hybrid"],
-                  data["hybrid"]["params"]):
+                  data["hybrid"]["slots"][1], data["hybrid"]["slots"][1]["params"]):
         assert type(table) is dict
     data["params"]["iterations"] = 3
     assert full.params["iterations"] != 3

@@ -1,22 +1,108 @@
-// @section hybrid "Two formulas chained in one orbit with one running derivative (scenes with a [hybrid] table)"
-// The glue the shader builder writes for a hybrid calls FIRST_map or SECOND_map for each iteration, as
-// hybrid_second_at() says, adds c (the point) and 1 to the derivative, then takes hybrid_distance().
-// A formula takes part by declaring `// @fractal hybrid=true` and providing
-// void NAME_map(inout vec3 z, inout float dr): one step z -> f(z), dr -> |f'| dr, without the constant.
+// @section hybrid "Formulas chained in one orbit with one running derivative (scenes with a [hybrid] table)"
+// A chain of slots, each a formula with its own parameters and its own iterations. A formula takes part
+// by declaring `// @fractal hybrid=true` and providing void NAME_map(inout vec3 z, inout float dr): one
+// step z -> f(z), dr -> |f'| dr, without the constant. Every iteration steps one slot's formula, adds
+// c (the point) and 1 to the derivative; at the end the DE is hybrid_distance().
+//
+// Which slot takes iteration i: the slots take turns in order, 0, 1, ..., then 0 again; a turn is
+// hybrid_slot_repeat iterations in a row, and a slot takes turns only in the iterations of its range
+// (from <= i < to, core/hybrid_slot.glsl); a slot whose turn is over, or that is out of its range,
+// passes it to the next. The float64 reference follows the same rule (hybrid_build.schedule()).
+//
+// The shader builder (src/fractalview/hybrid_build.py) includes slot k's formula as
+// `fractals/NAME.glsl as hk` and its range as `core/hybrid_slot.glsl as hk_slot`, then defines the hooks
+// this file calls, before including it:
+//   HYBRID_SLOTS                  the number of slots (at most 6)
+//   HYBRID_SLOT_k(z, dr)          slot k's step: hk_map(z, dr)
+//   HYBRID_SLOT_k_TURN(i)         the iterations it takes in a row when its turn comes at i: hk_slot_turn(i)
+//   HYBRID_SLOT_k_STEP_FACTOR     its formula's declared step factor: hk_step_factor
 uniform int hybrid_iterations;       // @param min=1 max=64 default=12 "Iterations of the chained orbit"
-uniform int hybrid_first_iterations; // @param min=0 max=64 default=2 "ranges: iterations of the first formula before the second takes over"
 uniform float hybrid_bailout;        // @param min=2 max=1000 default=8 "Escape radius of the chained orbit"
-uniform float hybrid_bound;          // @param min=0.5 max=100 default=4 "Radius of a sphere holding the hybrid (verified by tests/test_hybrid.py for the shipped scene)"
+uniform float hybrid_bound;          // @param min=0.5 max=100 default=4 "Radius of a sphere holding the hybrid (verified by tests/test_hybrid.py for the shipped scenes)"
 uniform float hybrid_step_factor;    // @param min=0.1 max=1 default=1 "Extra step factor for the hybrid, on top of the formulas' own"
-// @option mode choices=alternate|ranges default=ranges "alternate: first, second, first, ...; ranges: the first formula, then the second"
 // @option de choices=log|linear default=log "DE form at escape: 0.5 r log r / dr (Mandelbulb-like) or r / dr (Mandelbox-like)"
 
-bool hybrid_second_at(int i) {
-#ifdef HYBRID_MODE_ALTERNATE
-    return i % 2 == 1;
-#else
-    return i >= hybrid_first_iterations;
+// Slot k's turn at iteration i (0 for a slot the chain does not have).
+int hybrid_turn(int k, int i) {
+#ifdef HYBRID_SLOT_0
+    if (k == 0) return HYBRID_SLOT_0_TURN(i);
 #endif
+#ifdef HYBRID_SLOT_1
+    if (k == 1) return HYBRID_SLOT_1_TURN(i);
+#endif
+#ifdef HYBRID_SLOT_2
+    if (k == 2) return HYBRID_SLOT_2_TURN(i);
+#endif
+#ifdef HYBRID_SLOT_3
+    if (k == 3) return HYBRID_SLOT_3_TURN(i);
+#endif
+#ifdef HYBRID_SLOT_4
+    if (k == 4) return HYBRID_SLOT_4_TURN(i);
+#endif
+#ifdef HYBRID_SLOT_5
+    if (k == 5) return HYBRID_SLOT_5_TURN(i);
+#endif
+    return 0;
+}
+
+// One step of slot k's formula.
+void hybrid_map(int k, inout vec3 z, inout float dr) {
+#ifdef HYBRID_SLOT_0
+    if (k == 0) HYBRID_SLOT_0(z, dr);
+#endif
+#ifdef HYBRID_SLOT_1
+    if (k == 1) HYBRID_SLOT_1(z, dr);
+#endif
+#ifdef HYBRID_SLOT_2
+    if (k == 2) HYBRID_SLOT_2(z, dr);
+#endif
+#ifdef HYBRID_SLOT_3
+    if (k == 3) HYBRID_SLOT_3(z, dr);
+#endif
+#ifdef HYBRID_SLOT_4
+    if (k == 4) HYBRID_SLOT_4(z, dr);
+#endif
+#ifdef HYBRID_SLOT_5
+    if (k == 5) HYBRID_SLOT_5(z, dr);
+#endif
+}
+
+// The smallest of the formulas' declared step factors.
+float hybrid_formulas_step_factor() {
+    float factor = 1.0;
+#ifdef HYBRID_SLOT_0
+    factor = min(factor, HYBRID_SLOT_0_STEP_FACTOR);
+#endif
+#ifdef HYBRID_SLOT_1
+    factor = min(factor, HYBRID_SLOT_1_STEP_FACTOR);
+#endif
+#ifdef HYBRID_SLOT_2
+    factor = min(factor, HYBRID_SLOT_2_STEP_FACTOR);
+#endif
+#ifdef HYBRID_SLOT_3
+    factor = min(factor, HYBRID_SLOT_3_STEP_FACTOR);
+#endif
+#ifdef HYBRID_SLOT_4
+    factor = min(factor, HYBRID_SLOT_4_STEP_FACTOR);
+#endif
+#ifdef HYBRID_SLOT_5
+    factor = min(factor, HYBRID_SLOT_5_STEP_FACTOR);
+#endif
+    return factor;
+}
+
+// The slot that takes iteration i: `slot` while its turn lasts (`taken` iterations so far), else the
+// next one whose turn it can be. False if no slot takes i (a scene like that is refused on load).
+bool hybrid_next(int i, inout int slot, inout int taken) {
+    for (int tries = 0; tries <= HYBRID_SLOTS; tries++) {
+        if (taken < hybrid_turn(slot, i)) {
+            taken += 1;
+            return true;
+        }
+        slot = (slot + 1) % HYBRID_SLOTS;
+        taken = 0;
+    }
+    return false;
 }
 
 float hybrid_distance(float r, float dr) {
@@ -26,3 +112,27 @@ float hybrid_distance(float r, float dr) {
     return 0.5 * safe_log(r) * safe_div(r, dr);
 #endif
 }
+
+real scene_de(vec3r point, inout Orbit orbit) {
+    vec3 c = vec3(point);
+    vec3 z = c;
+    float dr = 1.0;
+    float r = length(z);
+    orbit.degree = 2.0;
+    int slot = 0;
+    int taken = 0;
+    int count = iteration_limit(hybrid_iterations);
+    for (int i = 0; i < count && r <= hybrid_bailout; i++) {
+        if (!hybrid_next(i, slot, taken)) break;
+        hybrid_map(slot, z, dr);
+        z += c;
+        dr = min(dr + 1.0, SAFE_HUGE);
+        r = length(z);
+        orbit_step(orbit, z);
+    }
+    return hybrid_distance(r, dr);
+}
+
+float scene_bound() { return hybrid_bound; }
+
+#define SCENE_STEP_FACTOR (hybrid_formulas_step_factor() * hybrid_step_factor)

@@ -5,7 +5,7 @@
 // radius). The set the DE and the membership test share is "|z_j| <= R for every j up to the
 // iteration count"; each term is the first-order distance to the points that meet constraint j, all
 // of which the set must meet, so the largest is the best estimate that does not overshoot (to first
-// order). The orbit runs MANDELBOX_EXTRA iterations past its escape, until r_j >> R.
+// order). The orbit runs mandelbox_extra iterations past its escape, until r_j >> R.
 // The classic r / |dr| (with any escape radius) overestimates: with R = the bound, 54% (s = 2) and
 // 99.7% (s = -1.5) of 3000 balls of radius DE held set points; with R = 100, 1.8% (worst at 0.14 DE)
 // and 76% (worst at 0.09 DE), because slowly escaping orbits keep points in the 12-iteration set that
@@ -24,11 +24,12 @@ uniform vec3 mandelbox_julia_c;     // @param min=-4 max=4 default=1,0.5,-0.5 gr
 const float mandelbox_step_factor = 1.0;
 
 // Largest radius the bound returns: for |s| <= 1 the set is unbounded, and just above 1 the box below
-// grows without limit.
-const float MANDELBOX_BOUND_CAP = 100.0;
+// grows without limit. (Constants too carry the file's prefix, so that two copies of this file, in a
+// hybrid or a scene of objects, do not declare one name twice.)
+const float mandelbox_bound_cap = 100.0;
 
 // Iterations an orbit runs on past its escape, for the DE's maximum.
-const int MANDELBOX_EXTRA = 4;
+const int mandelbox_extra = 4;
 
 // Half-sizes of a box holding the set, per axis. Follow one coordinate x of z, starting at x = a > 0,
 // while |x| > 2 limit: the box fold sends x to 2 limit - x (same size less 2 limit, sign flipped).
@@ -50,7 +51,7 @@ const int MANDELBOX_EXTRA = 4;
 vec3 mandelbox_axis_bounds() {
     float s = mandelbox_scale;
     float a = abs(s);
-    if (a <= 1.0) return vec3(MANDELBOX_BOUND_CAP);
+    if (a <= 1.0) return vec3(mandelbox_bound_cap);
     float limit = mandelbox_fold_limit;
     float shrink = mandelbox_min_radius > mandelbox_fixed_radius ? mandelbox_min_radius : 0.0;
     vec3 half_size;
@@ -61,11 +62,11 @@ vec3 mandelbox_axis_bounds() {
     } else {
         half_size = vec3(2.0 * limit);
     }
-    return min(max(half_size, vec3(2.0 * limit + shrink)), vec3(MANDELBOX_BOUND_CAP));
+    return min(max(half_size, vec3(2.0 * limit + shrink)), vec3(mandelbox_bound_cap));
 }
 
 float mandelbox_bound() {
-    return min(length(mandelbox_axis_bounds()), MANDELBOX_BOUND_CAP);
+    return min(length(mandelbox_axis_bounds()), mandelbox_bound_cap);
 }
 
 // One step without the constant: box fold, sphere fold, scale; dr -> |s| k dr. The DE below and
@@ -91,7 +92,7 @@ real mandelbox_de(vec3r p, inout Orbit orbit) {
     real best = r - escape;
     int since = r > escape ? 0 : -1; // iterations since the orbit left the bound, -1 before
     int count = iteration_limit(mandelbox_iterations);
-    for (int i = 0; i < count && since < MANDELBOX_EXTRA; i++) {
+    for (int i = 0; i < count && since < mandelbox_extra; i++) {
         mandelbox_map(z, dr);
         z += c;
         dr = min(dr + dc, real(SAFE_HUGE));

@@ -9,7 +9,7 @@ from typing import Callable, Iterator
 import moderngl
 import numpy as np
 
-from . import catalog, tree_build
+from . import catalog, hybrid_build, tree_build
 from .context import get_context
 from .frame import Frame
 from .scene import Scene
@@ -53,8 +53,8 @@ class Renderer:
             values.update(tree_build.uniforms(scene.objects, scene.colouring, scene.lighting))
         units += [(catalog.sections()[name], getattr(scene, name)) for name in catalog.sections()
                   if getattr(scene, name) is not None]
-        if scene.hybrid:
-            units.append((catalog.fractals()[scene.hybrid["formula"]], scene.hybrid["params"]))
+        if scene.hybrid:  # each slot's parameters and range, under the slot's prefix
+            values.update(hybrid_build.uniforms(scene))
         units += [(catalog.effects()[name], params) for name, params in scene.effects.items()]
         for unit, table in units:
             for param in unit.params:

@@ -12,14 +12,23 @@ import re
 from dataclasses import dataclass, replace
 from typing import Any, Mapping
 
-from . import catalog
+from . import catalog, hybrid_build
 from .declarations import Param, Unit
 from .messages import shown_name, shown_source, shown_value
 from .scene_objects import OBJECT_UNIFORM_COMPONENTS, SceneObject, leaves, objects_from_data, uniform_components
 from .tables import ReadOnly, SceneError, check as _check, no_unknown as _no_unknown, table as _table
 
 SHADER_SECTIONS = ("lighting", "colouring", "quality")
-HYBRID = "hybrid"  # an optional section: a second formula chained with the first
+HYBRID = "hybrid"  # an optional section: formulas chained with the first in one orbit ([[hybrid.slots]])
+
+# The older [hybrid] form: one second formula (formula, [hybrid.params]) and how the two took turns. Read
+# as the two slots it describes; a scene is always written with [[hybrid.slots]].
+OLD_HYBRID = (
+    Param("mode", "choice", "ranges", choices=("alternate", "ranges"),
+          help="alternate: first, second, first, ...; ranges: first_iterations of the first, then the second"),
+    Param("first_iterations", "int", 2, 0, 64, help="ranges: iterations of the first formula"),
+)
+OLD_HYBRID_KEYS = ("formula", "params") + tuple(p.key for p in OLD_HYBRID)
 
 # Camera coordinates are bounded so that the camera checks and the renderer's basis (differences, squares,
 # cross products, float32 uniforms) cannot overflow; 1e16 is far past the longest ray (max_distance <= 1e7).
@@ -46,7 +55,8 @@ class Scene:
     colouring: Mapping[str, Any]
     effects: Mapping[str, Mapping[str, Any]]
     quality: Mapping[str, Any]
-    hybrid: Mapping[str, Any] | None = None  # formula, params (of the second formula), and the section's knobs
+    hybrid: Mapping[str, Any] | None = None  # the section's knobs, and slots: slot 0 (the fractal's) range,
+    #                                          then each further slot's formula, params and range
     objects: tuple[SceneObject, ...] = ()  # a scene of objects ([[objects]]) instead of one fractal
 
     def __post_init__(self) -> None:
@@ -58,7 +68,9 @@ class Scene:
             freeze(name, ReadOnly(getattr(self, name)))
         freeze("effects", ReadOnly({name: ReadOnly(values) for name, values in self.effects.items()}))
         if self.hybrid is not None:
-            freeze("hybrid", ReadOnly({**self.hybrid, "params": ReadOnly(self.hybrid["params"])}))
+            slots = tuple(ReadOnly({**slot, **({"params": ReadOnly(slot["params"])} if "params" in slot else {})})
+                          for slot in self.hybrid["slots"])
+            freeze("hybrid", ReadOnly({**self.hybrid, "slots": slots}))
         freeze("objects", tuple(self.objects))
 
     @property
@@ -79,15 +91,20 @@ class Scene:
             "colouring": plain(self.colouring),
             "effects": {name: plain(values) for name, values in self.effects.items()},
             "quality": plain(self.quality),
-            **({HYBRID: {**plain(self.hybrid), "params": plain(self.hybrid["params"])}} if self.hybrid else {}),
+            **({HYBRID: {**plain(self.hybrid), "slots": [
+                {**plain(slot), **({"params": plain(slot["params"])} if "params" in slot else {})}
+                for slot in self.hybrid["slots"]]}} if self.hybrid else {}),
         }
 
     def edited(self, section: str, key: str, value: Any) -> Scene:
         """A copy with one value changed, validated like a file would be. `section` is a table of the file
-        (params, camera, lighting, colouring, quality, hybrid), hybrid.params, or effects (key: an effect,
-        value: its table)."""
+        (params, camera, lighting, colouring, quality, hybrid), a hybrid's slot hybrid.slots[k] (its formula,
+        from, to, repeat) or hybrid.slots[k].params, or effects (key: an effect, value: its table)."""
         data = self.to_dict()
-        _edited_table(data, section, key)[key] = value
+        table = _edited_table(data, section, key)
+        table[key] = value
+        if key == "formula" and _SLOT_PATH.fullmatch(section):
+            table.pop("params", None)  # another formula in the slot: its defaults, as with_fractal
         return scene_from_dict(data, "<edit>")
 
     def with_effect(self, name: str, on: bool) -> Scene:
@@ -126,7 +143,9 @@ def checked_camera(values: Any, source: str) -> dict[str, Any]:
     return camera
 
 
-EDITABLE = ("params", "camera") + SHADER_SECTIONS + ("effects", HYBRID, f"{HYBRID}.params")
+EDITABLE = ("params", "camera") + SHADER_SECTIONS + ("effects", HYBRID, f"{HYBRID}.slots[k]",
+                                                      f"{HYBRID}.slots[k].params")
+_SLOT_PATH = re.compile(rf"{HYBRID}\.slots\[(\d+)\](\.params)?")
 
 
 def _edited_table(data: dict[str, Any], section: Any, key: Any) -> dict[str, Any]:
@@ -138,13 +157,21 @@ def _edited_table(data: dict[str, Any], section: Any, key: Any) -> dict[str, Any
         return _object_table(data, section)
     if section == "fractal":
         raise SceneError("<edit>: fractal: not a table; Scene.with_fractal changes the fractal")
-    if not isinstance(section, str) or section not in EDITABLE:
+    slot = _SLOT_PATH.fullmatch(section) if isinstance(section, str) else None
+    if not slot and (not isinstance(section, str) or section not in EDITABLE or "[k]" in section):
         raise SceneError(f"<edit>: {shown_name(section)}: unknown section (known: {', '.join(EDITABLE)})")
     if not isinstance(key, str):
         raise SceneError(f"<edit>: [{section}] {shown_name(key)}: expected a key (a string)")
     if section.startswith(HYBRID) and HYBRID not in data:
         raise SceneError(f"<edit>: [{section}]: this scene has no hybrid (a file adds one with a [hybrid] table)")
-    return data[HYBRID]["params"] if section == f"{HYBRID}.params" else data[section]
+    if not slot:
+        return data[section]
+    slots, k = data[HYBRID]["slots"], int(slot.group(1))
+    if k >= len(slots):
+        raise SceneError(f"<edit>: [{section}]: the hybrid has {len(slots)} slots (0 to {len(slots) - 1})")
+    if slot.group(2) and k == 0:
+        raise SceneError(f"<edit>: [{section}]: slot 0's parameters are the fractal's: section params")
+    return slots[k].setdefault("params", {}) if slot.group(2) else slots[k]
 
 
 _OBJECT_PATH = re.compile(r"objects\[(\d+)\]")
@@ -236,25 +263,97 @@ def _scene_of_objects(data: Mapping[str, Any], source: str) -> Scene:
 
 
 def _hybrid(given: Any, first: str, quality: Mapping[str, Any], source: str) -> dict[str, Any]:
-    """[hybrid]: formula = the second fractal, params = its parameters, and the hybrid section's knobs."""
+    """[hybrid]: the chain's knobs and its slots: [[hybrid.slots]], slot 0 being the scene's fractal with
+    [params] (its table holds only its range), each further slot a formula with its own params and range.
+    The older form (formula = NAME, [hybrid.params], mode, first_iterations) is read as its two slots."""
     if not isinstance(given, Mapping):
         raise SceneError(f"{source}: [hybrid]: expected a table")
-    fractals = catalog.fractals()
-    capable = [f for f, unit in fractals.items() if unit.attrs.get("hybrid") == "true"]
-    formula = given.get("formula")
-    if formula not in capable:
-        raise SceneError(f"{source}: [hybrid] formula: expected one of {', '.join(capable)}, got {shown_name(formula)}")
+    knobs = catalog.sections()[HYBRID].params
+    _no_unknown(given, tuple(p.key for p in knobs) + ("slots",) + OLD_HYBRID_KEYS, source, HYBRID)
+    old = [key for key in OLD_HYBRID_KEYS if key in given]
+    if "slots" in given and old:
+        raise SceneError(f"{source}: [hybrid] {old[0]}: give either [[hybrid.slots]] or the older "
+                         "formula = NAME form, not both")
+    if "slots" not in given and not old:
+        raise SceneError(f"{source}: [hybrid] slots: expected [[hybrid.slots]] tables (slot 0 the fractal's, "
+                         "then a formula = NAME in each further one)")
+    slots = _slots(given["slots"], source) if "slots" in given else _old_slots(given, source)
+    capable = _hybrid_formulas()
     if first not in capable:
         raise SceneError(f"{source}: [hybrid]: {first} cannot take part in a hybrid (those that can: {', '.join(capable)})")
-    if formula == first:  # both slots would set the same uniforms: [hybrid.params] would overwrite [params]
-        raise SceneError(f"{source}: [hybrid] formula: {shown_name(formula)} is also the first formula; a hybrid "
-                         "needs two different formulas (slots do not have their own parameters yet)")
     if quality["precision"] != "float":
         raise SceneError(f"{source}: [quality] precision: hybrids run in float only")
-    rest = {k: v for k, v in given.items() if k not in ("formula", "params")}
-    table = _table({HYBRID: rest}, HYBRID, catalog.sections()[HYBRID].params, source)
-    params = _table({"hybrid.params": given.get("params", {})}, "hybrid.params", fractals[formula].params, source)
-    return {"formula": formula, "params": params, **table}
+    table = _table({HYBRID: {p.key: given[p.key] for p in knobs if p.key in given}}, HYBRID, knobs, source)
+    taken = len(hybrid_build.schedule(slots, table["iterations"]))
+    if taken < table["iterations"]:
+        raise SceneError(f"{source}: [hybrid] slots: no slot takes iteration {taken} of the {table['iterations']} "
+                         "(a slot takes the iterations from <= i < to); widen a slot's range or lower iterations")
+    return {**table, "slots": slots}
+
+
+def _hybrid_formulas() -> list[str]:
+    return [name for name, unit in catalog.fractals().items() if unit.attrs.get("hybrid") == "true"]
+
+
+def _slots(given: Any, source: str) -> tuple[dict[str, Any], ...]:
+    """[[hybrid.slots]]: 2 to MAX_SLOTS tables; slot 0 is the fractal's, so only its range."""
+    most = hybrid_build.MAX_SLOTS
+    if not isinstance(given, list) or not all(isinstance(entry, Mapping) for entry in given):
+        raise SceneError(f"{source}: [hybrid] slots: expected an array of tables ([[hybrid.slots]]), "
+                         f"got {shown_value(given)}")
+    if not 2 <= len(given) <= most:
+        raise SceneError(f"{source}: [hybrid] slots: {len(given)} given; a hybrid chains 2 to {most} slots (slot 0 "
+                         "the fractal's, then the formulas chained with it)")
+    ranges = hybrid_build.slot_unit().params
+    keys = tuple(p.key for p in ranges)
+    out = []
+    for k, entry in enumerate(given):
+        where = f"{HYBRID}.slots[{k}]"
+        if k == 0 and ("formula" in entry or "params" in entry):
+            raise SceneError(f"{source}: [{where}] {'formula' if 'formula' in entry else 'params'}: slot 0 is the "
+                             f"scene's fractal with [params]; its table takes only {', '.join(keys)}")
+        _no_unknown(entry, keys if k == 0 else ("formula", "params") + keys, source, where)
+        slot = _range(entry, where, ranges, source)
+        if k > 0:
+            formula = _slot_formula(entry.get("formula"), where, source)
+            params = _table({f"{where}.params": entry.get("params", {})}, f"{where}.params",
+                            catalog.fractals()[formula].params, source)
+            slot = {"formula": formula, "params": params, **slot}
+        out.append(slot)
+    return tuple(out)
+
+
+def _range(entry: Mapping[str, Any], where: str, ranges: tuple[Param, ...], source: str) -> dict[str, Any]:
+    slot = _table({where: {p.key: entry[p.key] for p in ranges if p.key in entry}}, where, ranges, source)
+    if slot["to"] < slot["from"]:
+        raise SceneError(f"{source}: [{where}] to: {slot['to']} is before from = {slot['from']} (a slot takes "
+                         "the iterations from <= i < to)")
+    return slot
+
+
+def _slot_formula(name: Any, where: str, source: str) -> str:
+    capable = _hybrid_formulas()
+    if name in capable:
+        return name
+    why = ""
+    if isinstance(name, str) and name in catalog.fractals():
+        why = f" ({name} declares no hybrid=true: it provides no {name}_map step to chain)"
+    elif isinstance(name, str) and name in catalog.nodes("shape"):
+        why = f" ({name} is a shape; a slot takes a fractal)"
+    raise SceneError(f"{source}: [{where}] formula: expected one of {', '.join(capable)}, got {shown_name(name)}{why}")
+
+
+def _old_slots(given: Mapping[str, Any], source: str) -> tuple[dict[str, Any], ...]:
+    """The older form's two slots: the fractal, then formula with [hybrid.params]; mode alternate takes
+    turns of one iteration, ranges gives the first first_iterations to the fractal and the rest to formula."""
+    formula = _slot_formula(given.get("formula"), HYBRID, source)
+    params = _table({f"{HYBRID}.params": given.get("params", {})}, f"{HYBRID}.params",
+                    catalog.fractals()[formula].params, source)
+    old = _table({HYBRID: {p.key: given[p.key] for p in OLD_HYBRID if p.key in given}}, HYBRID, OLD_HYBRID, source)
+    whole = hybrid_build.slot_unit().defaults()  # every iteration, turns of one
+    n = old["first_iterations"]
+    first, second = (whole, whole) if old["mode"] == "alternate" else ({**whole, "to": n}, {**whole, "from": n})
+    return dict(first), {"formula": formula, "params": params, **second}
 
 
 def _effects(given: Any, source: str) -> dict[str, dict[str, Any]]:

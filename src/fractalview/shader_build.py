@@ -13,7 +13,7 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-from . import catalog, tree_build
+from . import catalog, hybrid_build, tree_build
 from .declarations import Unit, parse_unit
 from .preprocessor import Composed, compose
 
@@ -24,27 +24,6 @@ _GLUE = """\
 real scene_de(vec3r p, inout Orbit orbit) {{ return {name}_de(p, orbit); }}
 float scene_bound() {{ return {name}_bound(); }}
 const float SCENE_STEP_FACTOR = {name}_step_factor;"""
-
-# A hybrid: one orbit through both formulas' iterate functions, with one running derivative.
-_HYBRID_GLUE = """\
-real scene_de(vec3r point, inout Orbit orbit) {{
-    vec3 c = vec3(point);
-    vec3 z = c;
-    float dr = 1.0;
-    float r = length(z);
-    orbit.degree = 2.0;
-    int count = iteration_limit(hybrid_iterations);
-    for (int i = 0; i < count && r <= hybrid_bailout; i++) {{
-        if (hybrid_second_at(i)) {second}_map(z, dr); else {first}_map(z, dr);
-        z += c;
-        dr = min(dr + 1.0, SAFE_HUGE);
-        r = length(z);
-        orbit_step(orbit, z);
-    }}
-    return hybrid_distance(r, dr);
-}}
-float scene_bound() {{ return hybrid_bound; }}
-#define SCENE_STEP_FACTOR (min({first}_step_factor, {second}_step_factor) * hybrid_step_factor)"""
 
 
 class ShaderError(Exception):
@@ -162,9 +141,8 @@ def _effect_units(library: str | None) -> dict[str, Unit]:
 
 def structure_key(scene) -> tuple:
     """All of a scene that its composed source depends on; scenes with equal keys share a program."""
-    formula = scene.hybrid["formula"] if scene.hybrid else None
-    return (scene.fractal, formula, tree_build.structure(scene.objects), tuple(sorted(scene.effects)),
-            tuple(structural_defines(scene)))
+    return (scene.fractal, hybrid_build.structure(scene), tree_build.structure(scene.objects),
+            tuple(sorted(scene.effects)), tuple(structural_defines(scene)))
 
 
 def fragment_source(scene, entry: str = "core/main.glsl", library: str | None = None) -> FragmentSource:
@@ -175,7 +153,7 @@ def fragment_source(scene, entry: str = "core/main.glsl", library: str | None = 
 
 
 @functools.cache
-def _composed(fractal: str | None, formula: str | None, tree: tuple, effects: tuple[str, ...],
+def _composed(fractal: str | None, chain: tuple[str, ...] | None, tree: tuple, effects: tuple[str, ...],
               defines: tuple[str, ...], entry: str, library: str | None = None) -> FragmentSource:
     lines = [GLSL_VERSION]
     if "QUALITY_PRECISION_DOUBLE" in defines:
@@ -183,13 +161,10 @@ def _composed(fractal: str | None, formula: str | None, tree: tuple, effects: tu
     lines.append('#include "core/prelude.glsl"')
     if fractal is None:  # a scene of objects (all of them hidden, maybe: then it is empty)
         lines += ['#include "core/scene_tree.glsl"'] + tree_build.includes(tree) + [tree_build.glue(tree)]
+    elif chain:  # a hybrid: each slot's formula under its own prefix, chained by core/hybrid.glsl
+        lines += hybrid_build.source_lines(chain)
     else:
-        lines.append(f'#include "fractals/{fractal}.glsl"')
-    if formula:
-        lines += [f'#include "fractals/{formula}.glsl"', '#include "core/hybrid.glsl"',
-                  _HYBRID_GLUE.format(first=fractal, second=formula)]
-    elif fractal is not None:
-        lines.append(_GLUE.format(name=fractal))
+        lines += [f'#include "fractals/{fractal}.glsl"', _GLUE.format(name=fractal)]
     lines.append('#include "core/library.glsl"')
     lines += [f'#include "effects/{name}.glsl"' for name in effects]
     lines.append(f'#include "{entry}"')

@@ -14,6 +14,7 @@ import statistics
 import time
 from pathlib import Path
 
+from .. import hybrid_build
 from ..paths import scenes_dir
 from ..renderer import Renderer
 from ..scene_io import load_scene
@@ -73,7 +74,7 @@ def interleaved_seconds(a: Renderer, b: Renderer, scene, width: int, height: int
 def _made_of(scene) -> str:
     if scene.objects:
         return f"{len(scene.objects)} object{'s' if len(scene.objects) > 1 else ''}"
-    return scene.fractal + (f" + {scene.hybrid['formula']}" if scene.hybrid else "")
+    return " + ".join(hybrid_build.structure(scene) or (scene.fractal,))
 
 
 def _load() -> str:

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 from imgui_bundle import imgui
 
-from .. import catalog
+from .. import catalog, hybrid_build
 from ..declarations import Param
 from ..scene import CAMERA, HYBRID, SHADER_SECTIONS, section_params
 from . import objects_panel
@@ -145,20 +145,24 @@ class Panel:
         self._params(fractals[scene.fractal].params, scene.params, ("params",), intents)
 
     def _hybrid(self, app, intents) -> None:
-        """A scene with a [hybrid] table: the section's knobs and the second formula's parameters."""
+        """A scene with a [hybrid] table: the section's knobs, then each slot's range and, after slot 0
+        (whose parameters are the fractal's, above), its formula's parameters."""
         hybrid = app.scene.hybrid
         if not hybrid or HYBRID not in catalog.sections():
             return
         unit = catalog.sections()[HYBRID]
-        if not self._header(f"Hybrid with {hybrid['formula']}", "hybrid", OPEN):
+        if not self._header(f"Hybrid: {' + '.join(hybrid_build.structure(app.scene))}", "hybrid", OPEN):
             return
         if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
             imgui.set_tooltip(unit.help)
         self._params(unit.params, hybrid, (HYBRID,), intents)
-        formula = catalog.fractals().get(hybrid["formula"])
-        if formula is not None:
-            imgui.separator_text(hybrid["formula"])
-            self._params(formula.params, hybrid["params"], (f"{HYBRID}.params",), intents)
+        for k, (formula, params, slot) in enumerate(hybrid_build.chain(app.scene)):
+            where = f"{HYBRID}.slots[{k}]"
+            imgui.separator_text(f"slot {k}: {formula}" + (" (the fractal's parameters)" if k == 0 else ""))
+            self._params(hybrid_build.slot_unit().params, slot, (where,), intents)
+            declared = catalog.fractals().get(formula)
+            if k > 0 and declared is not None:
+                self._params(declared.params, params, (f"{where}.params",), intents)
 
     def _effects(self, app, intents) -> None:
         if not self._header("Effects", "effects", OPEN):

@@ -19,8 +19,9 @@ def reference(fractal: str) -> ModuleType:
 
 
 class SceneReference:
-    """The float64 DE of a whole scene: its fractal's reference module, a hybrid of two modules'
-    map(z, dr, params) steps chained as shaders/core/hybrid.glsl chains them, or a tree of objects
+    """The float64 DE of a whole scene: its fractal's reference module, a hybrid's chain of slots (each
+    a module's map(z, dr, params) step with the slot's own parameters, taking the iterations that
+    hybrid_build.schedule() gives it, as shaders/core/hybrid.glsl chains them), or a tree of objects
     (reference/objects.py)."""
 
     def __init__(self, scene):
@@ -32,12 +33,16 @@ class SceneReference:
             return
         self.tree = None
         self.first = reference(scene.fractal)
-        self.second = reference(scene.hybrid["formula"]) if scene.hybrid else None
+        self.slots = None
+        if scene.hybrid:
+            from ..hybrid_build import chain
+
+            self.slots = [(reference(formula), dict(params), slot) for formula, params, slot in chain(scene)]
 
     def bound(self) -> float:
         if self.tree:
             return self.tree.bound()
-        return float(self.scene.hybrid["bound"]) if self.second else self.first.bound(dict(self.scene.params))
+        return float(self.scene.hybrid["bound"]) if self.slots else self.first.bound(dict(self.scene.params))
 
     def _orbit(self, points):
         import numpy as np
@@ -46,13 +51,15 @@ class SceneReference:
         c = np.asarray(points, np.float64).reshape(-1, 3)
         z, dr = c.copy(), np.ones(len(c))
         r = np.linalg.norm(z, axis=1)
-        for i in range(int(min(h["iterations"], self.scene.quality["iterations"]))):
+        from ..hybrid_build import schedule
+
+        count = int(min(h["iterations"], self.scene.quality["iterations"]))
+        for k in schedule([slot for _, _, slot in self.slots], count):
             live = r <= h["bailout"]
             if not live.any():
                 break
-            second = (i % 2 == 1) if h["mode"] == "alternate" else (i >= h["first_iterations"])
-            module, params = (self.second, h["params"]) if second else (self.first, self.scene.params)
-            mapped, derivative = module.map(z[live], dr[live], dict(params))
+            module, params, _ = self.slots[k]
+            mapped, derivative = module.map(z[live], dr[live], params)
             z[live], dr[live] = mapped + c[live], np.minimum(derivative + 1.0, 1e30)
             r[live] = np.linalg.norm(z[live], axis=1)
         return r, dr
@@ -62,7 +69,7 @@ class SceneReference:
 
         if self.tree:
             return self.tree.de(points)
-        if not self.second:
+        if not self.slots:
             return self.first.de(points, dict(self.scene.params))
         r, dr = self._orbit(points)
         if self.scene.hybrid["de"] == "linear":
@@ -73,7 +80,7 @@ class SceneReference:
     def inside(self, points):
         if self.tree:
             return self.tree.inside(points)
-        if not self.second:
+        if not self.slots:
             return self.first.inside(points, dict(self.scene.params))
         r, _ = self._orbit(points)
         return r <= self.scene.hybrid["bailout"]

@@ -1,0 +1,95 @@
+"""A hybrid as GLSL: each slot's files spliced under the slot's prefix, and the hooks core/hybrid.glsl calls.
+
+Slot k has the prefix hk: its formula is `#include "fractals/NAME.glsl" as hk` (uniforms hk_power, the
+step hk_map) and its iteration range `#include "core/hybrid_slot.glsl" as hk_slot` (hk_slot_from,
+hk_slot_to, hk_slot_repeat). So two slots of one formula have their own parameters. Slot 0 is the
+scene's fractal with [params]; the others are the [[hybrid.slots]] tables after it.
+
+The chain loop is GLSL, written once in core/hybrid.glsl; this module writes only #include lines and
+#defines, the uniform values under the slots' prefixes, and schedule(): which slot takes each iteration,
+by the rule core/hybrid.glsl states (the float64 reference and the scene's validation use it). It names
+no fractal.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Mapping
+
+from . import catalog
+from .declarations import Unit, parse_unit
+
+MAX_SLOTS = 6  # the slots core/hybrid.glsl has hooks for
+SLOT_FILE = "core/hybrid_slot.glsl"
+CHAIN_FILE = "core/hybrid.glsl"
+
+_slot_unit: list = [None, None]  # [the catalog's sections() it was read with, the Unit]
+
+
+def slot_unit() -> Unit:
+    """The keys of a slot's iteration range (from, to, repeat), as core/hybrid_slot.glsl declares them.
+    Read again after catalog.reload() (hot reload), which gives sections() a new dict."""
+    sections = catalog.sections()
+    if _slot_unit[0] is not sections:
+        _slot_unit[:] = [sections, parse_unit(catalog.read_shader(SLOT_FILE), "slot", "hybrid_slot", SLOT_FILE)]
+    return _slot_unit[1]
+
+
+def chain(scene) -> list[tuple[str, Mapping[str, Any], Mapping[str, Any]]]:
+    """(formula, its parameters, the slot's table) for each slot of a hybrid scene, slot 0 first."""
+    slots = scene.hybrid["slots"]
+    return [(scene.fractal, scene.params, slots[0])] + [(s["formula"], s["params"], s) for s in slots[1:]]
+
+
+def structure(scene) -> tuple[str, ...] | None:
+    """What a hybrid's composed source depends on: the slots' formulas, in order (None: no hybrid)."""
+    return tuple(formula for formula, _, _ in chain(scene)) if scene.hybrid else None
+
+
+def source_lines(formulas: tuple[str, ...]) -> list[str]:
+    """The root source's lines for a chain of these formulas: every slot's files under its prefix, the
+    hooks, and the chain itself (core/hybrid.glsl, which defines scene_de, scene_bound and
+    SCENE_STEP_FACTOR)."""
+    lines = []
+    for k, name in enumerate(formulas):
+        lines += [f'#include "fractals/{name}.glsl" as h{k}', f'#include "{SLOT_FILE}" as h{k}_slot']
+    lines.append(f"#define HYBRID_SLOTS {len(formulas)}")
+    for k in range(len(formulas)):
+        lines += [f"#define HYBRID_SLOT_{k}(z, dr) h{k}_map(z, dr)",
+                  f"#define HYBRID_SLOT_{k}_TURN(i) h{k}_slot_turn(i)",
+                  f"#define HYBRID_SLOT_{k}_STEP_FACTOR h{k}_step_factor"]
+    return lines + [f'#include "{CHAIN_FILE}"']
+
+
+def uniforms(scene) -> dict[str, Any]:
+    """{uniform: value} for every slot's formula parameters and range, under the slot's prefix."""
+    values: dict[str, Any] = {}
+    fractals, ranges = catalog.fractals(), slot_unit().params
+    for k, (formula, params, slot) in enumerate(chain(scene)):
+        for prefix, declared, table in ((f"h{k}", fractals[formula].params, params), (f"h{k}_slot", ranges, slot)):
+            for param in declared:
+                if param.uniform:
+                    values[f"{prefix}_{param.key}"] = param.uniform_value(table[param.key])
+    return values
+
+
+def turn(slot: Mapping[str, Any], i: int) -> int:
+    """The iterations a slot takes in a row when its turn comes at iteration i (hybrid_slot_turn)."""
+    return slot["repeat"] if slot["from"] <= i < slot["to"] else 0
+
+
+def schedule(slots, count: int) -> list[int]:
+    """The slot that takes each of the first `count` iterations (hybrid_next in core/hybrid.glsl): the
+    slots take turns in order; a slot whose turn is over, or that is out of its range, passes to the next.
+    Shorter than `count` where no slot takes an iteration (the orbit ends there)."""
+    order: list[int] = []
+    slot, taken = 0, 0
+    for i in range(count):
+        for _ in range(len(slots) + 1):
+            if taken < turn(slots[slot], i):
+                taken += 1
+                break
+            slot, taken = (slot + 1) % len(slots), 0
+        else:
+            return order
+        order.append(slot)
+    return order
