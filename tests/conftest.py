@@ -3,6 +3,7 @@ and check for GL errors around each test."""
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import numpy as np
@@ -61,3 +62,12 @@ class RecordingParams(dict):
     def get(self, key, default=None):
         self.read.add(key)
         return super().get(key, default)
+
+
+_GLOBAL = re.compile(r"^(?:uniform\s+|const\s+)?\w+\s+(\w+)\s*(?:[;=(\[]|$)|^\s*#\s*define\s+(\w+)", re.M)
+
+
+def glsl_globals(text: str) -> list[str]:
+    """The names a GLSL file declares at its top level (uniforms, constants, functions, #defines): the
+    shader builder renames a file's NAME_ prefix per instance, so each must carry it."""
+    return [a or b for a, b in _GLOBAL.findall(text)]

@@ -7,7 +7,7 @@ from fractalview import catalog
 from fractalview.paths import scenes_dir, shaders_dir
 from fractalview.reference import reference
 from fractalview.scene import HYBRID, SHADER_SECTIONS
-from conftest import fractal_names, scene_of
+from conftest import fractal_names, glsl_globals, scene_of
 
 
 def test_engine_sections_are_the_ones_scenes_use():
@@ -30,6 +30,14 @@ def test_fractal_file_declares_its_contract(name):
         assert symbol in text, f"{unit.path} lacks {symbol}"
     code = "\n".join(line.split("//")[0] for line in text.splitlines())
     assert "march" not in code, f"{unit.path} must not march rays itself: core/march.glsl does"
+
+
+@pytest.mark.parametrize("name", fractal_names())
+def test_every_global_name_of_a_fractal_carries_its_prefix(name):
+    """A fractal can be two objects of a scene, or two slots of a hybrid: its file is then spliced twice
+    with its prefix renamed, and a name without the prefix would be declared twice."""
+    names = glsl_globals((shaders_dir() / catalog.fractals()[name].path).read_text())
+    assert names and [n for n in names if not n.startswith(f"{name}_")] == []
 
 
 @pytest.mark.parametrize("name", fractal_names())

@@ -13,7 +13,6 @@ measured (pytest -s shows it).
 from __future__ import annotations
 
 import importlib
-import re
 from pathlib import Path
 
 import numpy as np
@@ -21,7 +20,7 @@ import pytest
 
 from fractalview.declarations import parse_unit
 from fractalview.paths import shaders_dir
-from conftest import RecordingParams
+from conftest import RecordingParams, glsl_globals
 
 KINDS = {"operators": "operator", "deform": "deform", "domain": "domain"}
 REFERENCE = "fractalview.reference"
@@ -177,9 +176,6 @@ def test_every_declared_parameter_is_read_by_the_reference(folder, name):
     assert {p.key for p in u.params} <= values.read, f"never read: {sorted({p.key for p in u.params} - values.read)}"
 
 
-_GLOBAL = re.compile(r"^(?:uniform\s+\w+|const\s+\w+|\w+)\s+(\w+)\s*[;=(\[]", re.M)
-
-
 @pytest.mark.parametrize("folder,name", NODES)
 def test_header_and_global_names(folder, name):
     """The header the builder reads, the functions the contract names, and every global name under
@@ -187,7 +183,7 @@ def test_header_and_global_names(folder, name):
     u, ref = unit(folder, name), module(folder, name)
     text = (shaders_dir() / folder / f"{name}.glsl").read_text()
     assert u.help
-    names = _GLOBAL.findall(text)
+    names = glsl_globals(text)
     assert names and all(n.startswith(f"{name}_") for n in names), names
     if folder == "operators":
         assert float(u.attrs["lipschitz"]) == ref.LIPSCHITZ

@@ -21,7 +21,7 @@ import pytest
 from fractalview.declarations import parse_unit
 from fractalview.paths import shaders_dir
 from fractalview.reference import shapes as shapes_package
-from conftest import RecordingParams
+from conftest import RecordingParams, glsl_globals
 
 SHAPES = shaders_dir() / "shapes"
 REFERENCES = Path(shapes_package.__file__).parent
@@ -78,15 +78,13 @@ def test_params_are_declared_with_ranges_and_help(name):
             assert p.min is not None and p.max is not None, f"{p.key} needs min= and max= to stay valid"
 
 
-_TOP_LEVEL = re.compile(r"^(?:uniform\s+|const\s+)?\w+\s+(\w+)\s*(?:[;=(\[]|$)")
-_DEFINE = re.compile(r"^\s*#\s*define\s+(\w+)")
 
 
 @pytest.mark.parametrize("name", shape_names())
 def test_every_global_name_carries_the_prefix(name):
     """The builder renames NAME_ per instance, so every global must start with it."""
     text = (SHAPES / f"{name}.glsl").read_text()
-    names = [m.group(1) for line in text.splitlines() if (m := _TOP_LEVEL.match(line) or _DEFINE.match(line))]
+    names = glsl_globals(text)
     assert f"{name}_bound" in names and f"{name}_de" in names
     assert [n for n in names if not n.startswith(f"{name}_")] == []
     assert re.search(rf"^float {name}_bound\(\s*\)", text, re.M)

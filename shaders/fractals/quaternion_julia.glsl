@@ -25,7 +25,7 @@ uniform bool quaternion_julia_mandelbrot; // @param default=false group=Julia "M
 const float quaternion_julia_step_factor = 1.0;
 
 // Components beyond this are clamped: |q'| only grows inside the set, and the DE there is ~0 anyway.
-const float QUATERNION_JULIA_MAX_DERIVATIVE = 1e18;
+const float quaternion_julia_max_derivative = 1e18;
 
 // Radius of a 4D ball holding the set, and the smallest escape radius. |q^2| = |q|^2 in the quaternions,
 // so |q^2 + c| >= |q|^2 - |c|. Julia: when |q| > R = (1 + sqrt(1 + 4 |c|)) / 2, |q|^2 - |c| > |q|, and
@@ -68,7 +68,7 @@ real quaternion_julia_de(vec3r p, inout Orbit orbit) {
     int m = 0;
     for (; m < count && r <= escape; m++) {
         dq = clamp(2.0 * quaternion_julia_mul(q, dq) + dc,
-                   -real(QUATERNION_JULIA_MAX_DERIVATIVE), real(QUATERNION_JULIA_MAX_DERIVATIVE));
+                   -real(quaternion_julia_max_derivative), real(quaternion_julia_max_derivative));
         q = quaternion_julia_square(q) + c;
         r = length(q);
         orbit_step(orbit, vec3(q.xyz));

@@ -16,7 +16,7 @@ from . import catalog, hybrid_build
 from .declarations import Param, Unit
 from .messages import shown_name, shown_source, shown_value
 from .scene_objects import OBJECT_UNIFORM_COMPONENTS, SceneObject, leaves, objects_from_data, uniform_components
-from .tables import ReadOnly, SceneError, check as _check, no_unknown as _no_unknown, table as _table
+from .tables import ReadOnly, SceneError, no_unknown as _no_unknown, table as _table
 
 SHADER_SECTIONS = ("lighting", "colouring", "quality")
 HYBRID = "hybrid"  # an optional section: formulas chained with the first in one orbit ([[hybrid.slots]])

@@ -26,7 +26,7 @@ AGREEMENT = {"rtol": 1e-3, "atol": 1e-6, "share": 1.0, "worst_atol": 1e-5}
 # overshoots near it (214 of 300 balls around points 0.01 from 0, for c = 0.5 + 0.5i).
 LOWER_BOUND = {"violation_share": 0.0}
 
-MAX_DERIVATIVE = 1e18  # as QUATERNION_JULIA_MAX_DERIVATIVE in the GLSL
+MAX_DERIVATIVE = 1e18  # as quaternion_julia_max_derivative in the GLSL
 
 
 def radius(params: Mapping[str, Any]) -> float:
