@@ -22,6 +22,7 @@ from PIL import Image, PngImagePlugin
 import fractalview
 from fractalview import catalog
 from fractalview.explorer import bookmarks as bookmarks_module
+from fractalview.hybrid_build import slot_unit
 from fractalview.explorer import settings as explorer_settings
 from fractalview.scene import CAMERA, HYBRID, SHADER_SECTIONS, SceneError, section_params
 from fractalview.scene_io import PNG_SCENE_KEY
@@ -117,14 +118,22 @@ def scene_data(draw) -> dict:
             else:
                 data["effects"][name] = draw(TOML_VALUES) if choice == "junk" else choice
         elif where == "hybrid":
-            hybrid = data.setdefault(HYBRID, {"formula": "mandelbulb"})
-            if draw(st.booleans()):
-                hybrid["formula"] = draw(pick | NAMES if hostile else pick)
             _apply(data, HYBRID, draw(table_edits(catalog.sections()[HYBRID].params, hostile)))
-            formula = hybrid.get("formula")
-            hybrid["params"] = {}
-            known = fractals[formula].params if _known(formula, fractals) else ()
-            _apply(hybrid, "params", draw(table_edits(known, hostile)))
+            hybrid = data[HYBRID]
+            slots = hybrid.setdefault("slots", [{}, {"formula": "mandelbulb"}])
+            if not isinstance(slots, list) or not slots:
+                slots = hybrid["slots"] = [{}, {"formula": "mandelbulb"}]
+            if draw(st.booleans()):  # another slot, or one fewer
+                slots.append({"formula": draw(pick | NAMES if hostile else pick)}) if len(slots) < 7 else slots.pop()
+            k = draw(st.integers(0, len(slots) - 1))
+            slot = slots[k] if isinstance(slots[k], dict) else {}
+            slots[k] = slot
+            _apply({"slot": slot}, "slot", draw(table_edits(slot_unit().params, hostile)))
+            formula = slot.get("formula")
+            if k > 0:
+                slot["params"] = {}
+                known = fractals[formula].params if _known(formula, fractals) else ()
+                _apply(slot, "params", draw(table_edits(known, hostile)))
         else:
             data[draw(NAMES)] = draw(TOML_VALUES)
     return data

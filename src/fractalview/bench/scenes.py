@@ -16,7 +16,9 @@ from pathlib import Path
 
 from .. import hybrid_build
 from ..paths import scenes_dir
+from ..preprocessor import PreprocessError
 from ..renderer import Renderer
+from ..shader_build import ShaderError
 from ..scene_io import load_scene
 from .timing import draw_frame, frame_seconds, machine_description
 
@@ -30,7 +32,8 @@ def run(folder: Path, width: int, height: int, runs: int, baseline: Path | None 
              f"Machine: {machine_description(renderer)}; load average {_load()} at the start.", ""]
     if against:
         lines += [f"Baseline: the shaders in {baseline}, drawn frame for frame alternately with the current "
-                  "ones; ratio = current / baseline, both medians of the same run.", "",
+                  "ones; ratio = current / baseline, both medians of the same run (scenes of objects, and "
+                  "scenes the baseline's shaders cannot compose, have none).", "",
                   "| scene | made of | ms per frame | baseline ms | ratio | DE evals / pixel | hit pixels |",
                   "|---|---|---:|---:|---:|---:|---:|"]
     else:
@@ -39,7 +42,7 @@ def run(folder: Path, width: int, height: int, runs: int, baseline: Path | None 
         scene = load_scene(path)
         frame = renderer.render(scene, width, height)
         tail = f"{frame.de_evals.mean():.1f} | {frame.hit.mean():.0%} |"
-        if against and not scene.objects:
+        if against and not scene.objects and _composes(against, scene):
             now, before = interleaved_seconds(renderer, against, scene, width, height, runs)
             lines.append(f"| {path.stem} | {_made_of(scene)} | {now * 1000:.0f} | {before * 1000:.0f} | "
                          f"{now / before:.3f} | {tail}")
@@ -69,6 +72,15 @@ def interleaved_seconds(a: Renderer, b: Renderer, scene, width: int, height: int
             draw_frame(renderer, scene, width, height)
             spent.append(time.perf_counter() - start)
     return statistics.median(times[0]), statistics.median(times[1])
+
+
+def _composes(renderer: Renderer, scene) -> bool:
+    """Whether the baseline's shaders can draw this scene at all (an older library lacks newer nodes)."""
+    try:
+        renderer.program(scene)
+    except (ShaderError, PreprocessError):
+        return False
+    return True
 
 
 def _made_of(scene) -> str:
