@@ -11,7 +11,7 @@ parameter values) decides the source: a slider never recompiles, a new node does
 
 from __future__ import annotations
 
-from typing import Any, Iterator
+from typing import Any
 
 from . import catalog
 from .scene_objects import SceneObject
@@ -25,21 +25,10 @@ def structure(objects: tuple[SceneObject, ...]) -> tuple:
                   structure(o.objects)) for o in objects if not o.hidden)
 
 
-def _numbered(nodes: tuple, children) -> Iterator[tuple[str, Any]]:
-    """(prefix, node) for every node, depth first: the one numbering glue and uniforms share."""
-    counter = iter(range(1 << 30))
-
-    def walk(items):
-        for item in items:
-            yield f"o{next(counter)}", item
-            yield from walk(children(item))
-    return walk(nodes)
-
-
 def includes(tree: tuple) -> list[str]:
     """The #include lines of every node's files, each under its prefix."""
     lines = []
-    for prefix, (kind, name, op, deforms, domains, _) in _numbered(tree, lambda node: node[5]):
+    for prefix, (kind, name, op, deforms, domains, _), _ in _layout(tree, _members_of)[0]:
         lines.append(f'#include "core/object.glsl" as {prefix}')
         if kind in FOLDERS:
             lines.append(f'#include "{FOLDERS[kind]}/{name}.glsl" as {prefix}f')
@@ -51,7 +40,7 @@ def includes(tree: tuple) -> list[str]:
 
 def glue(tree: tuple) -> str:
     """scene_de, scene_bound and scene_material for the tree, after its files are included."""
-    nodes, roots = _layout(tree)
+    nodes, roots = _layout(tree, _members_of)
     out = [_node_functions(prefix, node, members) for prefix, node, members in reversed(nodes)]  # callees first
     out.append(_combination("root_distance", roots))
     steepest = max([1.0] + [float(catalog.nodes("operator")[node[2]].attrs.get("lipschitz", "1")) for _, node, _ in nodes])
@@ -75,21 +64,26 @@ Material scene_material(vec3 p) {{
     return "\n".join(out)
 
 
-def _layout(tree: tuple) -> tuple[list[tuple[str, tuple, list[str]]], list[str]]:
-    """(prefix, node, its members' prefixes) for every node in _numbered's order, and the roots' prefixes."""
+def _layout(nodes: tuple, members_of) -> tuple[list[tuple[str, Any, list[str]]], list[str]]:
+    """(prefix, node, its members' prefixes) for every node, numbered depth first, and the top level's
+    prefixes: the one numbering that the includes, the glue and the uniforms share."""
     counter = iter(range(1 << 30))
-    nodes: list[tuple[str, tuple, list[str]]] = []
+    laid: list[tuple[str, Any, list[str]]] = []
 
-    def walk(items: tuple) -> list[str]:
+    def walk(items) -> list[str]:
         prefixes = []
         for node in items:
             prefix = f"o{next(counter)}"
             members: list[str] = []
-            nodes.append((prefix, node, members))
-            members += walk(node[5])
+            laid.append((prefix, node, members))
+            members += walk(members_of(node))
             prefixes.append(prefix)
         return prefixes
-    return nodes, walk(tree)
+    return laid, walk(nodes)
+
+
+def _members_of(node: tuple) -> tuple:
+    return node[5]
 
 
 def _node_functions(prefix: str, node: tuple, members: list[str]) -> str:
@@ -166,7 +160,7 @@ def uniforms(objects: tuple[SceneObject, ...], colouring, lighting) -> dict[str,
     visible = _visible(objects)
     scene_material = {"base": colouring["base"], "accent": colouring["accent"], "specular": lighting["specular"]}
     inherited = {id(o): scene_material for o in visible}  # a member without a material takes its group's
-    for prefix, obj in _numbered(visible, lambda o: _visible(o.objects)):
+    for prefix, obj, _ in _layout(visible, lambda o: _visible(o.objects))[0]:
         material = obj.material or inherited[id(obj)]
         inherited.update({id(member): material for member in obj.objects})
         t = obj.transform
