@@ -298,6 +298,12 @@ def _own_frames(stderr: str) -> list[str]:
     return [f for f in re.findall(r'File "([^"]+)"', stderr) if f.startswith(str(PACKAGE))]
 
 
+def _as_at_a_terminal() -> None:
+    """Ctrl-C as a terminal delivers it: a shell that starts jobs in the background (CI under nohup, say)
+    hands them SIGINT ignored, and a Python started so never raises KeyboardInterrupt at all."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def test_ctrl_c_at_any_moment_is_quiet():
     command = [sys.executable, "-m", "fractalview", "list"]
     start = time.perf_counter()
@@ -306,7 +312,8 @@ def test_ctrl_c_at_any_moment_is_quiet():
     endings = set()
 
     def interrupted_after(delay: float) -> int:
-        child = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        child = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                                 preexec_fn=_as_at_a_terminal)
         time.sleep(delay)
         child.send_signal(signal.SIGINT)
         _, stderr = child.communicate(timeout=60)
