@@ -124,7 +124,7 @@ def test_a_formula_may_take_several_slots_each_with_its_own_parameters():
     values = hybrid_build.uniforms(scene)
     assert (values["h0_power"], values["h2_power"]) == (8.0, 4.0)
     assert (values["h1_scale"], values["h3_scale"]) == (-1.5, -2.0)
-    assert (values["h0_slot_to"], values["h2_slot_from"], values["h2_slot_repeat"]) == (7, 3, 2)
+    assert values["u_hybrid_schedule"][:12] == tuple(CHAIN_ORDER)  # the slots' ranges, worked out once
     same = scene_from_toml('fractal = "mandelbulb"\n[hybrid]\nformula = "mandelbulb"\n[hybrid.params]\npower = 3.0\n', "s")
     assert (same.params["power"], same.hybrid["slots"][1]["params"]["power"]) == (8.0, 3.0)
 
@@ -148,10 +148,9 @@ def test_each_slot_is_its_formula_file_under_its_own_prefix():
     assert '#include "fractals/mandelbox.glsl" as h3' in lines and "#define HYBRID_SLOTS 4" in lines
     assert "#define HYBRID_SLOT_2(z, dr) h2_map(z, dr)" in lines
     text = fragment_source(scene).text
-    for k, power_or_scale in enumerate(["h0_power", "h1_scale", "h2_power", "h3_scale"]):
+    for power_or_scale in ("h0_power", "h1_scale", "h2_power", "h3_scale"):
         assert re.search(rf"uniform float {power_or_scale};", text)
-        assert re.search(rf"uniform int h{k}_slot_from;", text)
-    assert "hybrid_next(i, slot, taken)" in text  # the chain loop, from core/hybrid.glsl
+    assert "hybrid_map(u_hybrid_schedule[i], z, dr)" in text  # the chain loop, from core/hybrid.glsl
 
 
 def test_the_longest_chain_compiles_and_agrees(renderer):
@@ -170,7 +169,7 @@ def test_the_slot_parameters_are_uniforms(renderer):
     """Two slots of one formula are set apart, and a slot's value is a uniform: no recompile."""
     scene = scene_from_toml(CHAIN, "chain.toml")
     program, _ = renderer.program(scene)
-    for name in ("h1_scale", "h3_scale", "h0_slot_to", "h2_slot_repeat"):
+    for name in ("h1_scale", "h3_scale", "u_hybrid_schedule"):
         assert name in program, name
     points = near_surface(scene, 100, seed=2)
     before, _ = renderer.probe(scene, points)
@@ -179,6 +178,10 @@ def test_the_slot_parameters_are_uniforms(renderer):
     after, _ = renderer.probe(edited, points)
     assert renderer.compilations == compiled
     assert np.abs(after - scene_reference(edited).de(points)).max() < 5e-3 < np.abs(after - before).max()
+    reordered = scene.edited("hybrid.slots[0]", "to", 3)  # a range is a uniform too: the schedule
+    again, _ = renderer.probe(reordered, points)
+    assert renderer.compilations == compiled
+    assert np.abs(again - scene_reference(reordered).de(points)).max() < 5e-3
 
 
 def test_a_hybrid_composes_each_formula_and_a_plain_scene_none(hybrid):

@@ -1,9 +1,10 @@
 """A hybrid as GLSL: each slot's files spliced under the slot's prefix, and the hooks core/hybrid.glsl calls.
 
 Slot k has the prefix hk: its formula is `#include "fractals/NAME.glsl" as hk` (uniforms hk_power, the
-step hk_map) and its iteration range `#include "core/hybrid_slot.glsl" as hk_slot` (hk_slot_from,
-hk_slot_to, hk_slot_repeat). So two slots of one formula have their own parameters. Slot 0 is the
-scene's fractal with [params]; the others are the [[hybrid.slots]] tables after it.
+step hk_map); its iteration range (from, to, repeat: declared in core/hybrid_slot.glsl) decides, with the
+others', which slot takes each iteration: schedule() works that out once for every pixel and the program
+reads it from the uniform u_hybrid_schedule. So two slots of one formula have their own parameters.
+Slot 0 is the scene's fractal with [params]; the others are the [[hybrid.slots]] tables after it.
 
 The chain loop is GLSL, written once in core/hybrid.glsl; this module writes only #include lines and
 #defines, the uniform values under the slots' prefixes, and schedule(): which slot takes each iteration,
@@ -19,6 +20,7 @@ from . import catalog
 from .declarations import Unit, parse_unit
 
 MAX_SLOTS = 6  # the slots core/hybrid.glsl has hooks for
+SCHEDULE_LENGTH = 64  # u_hybrid_schedule's length: the most iterations a hybrid runs
 SLOT_FILE = "core/hybrid_slot.glsl"
 CHAIN_FILE = "core/hybrid.glsl"
 
@@ -51,24 +53,25 @@ def source_lines(formulas: tuple[str, ...]) -> list[str]:
     SCENE_STEP_FACTOR)."""
     lines = []
     for k, name in enumerate(formulas):
-        lines += [f'#include "fractals/{name}.glsl" as h{k}', f'#include "{SLOT_FILE}" as h{k}_slot']
+        lines.append(f'#include "fractals/{name}.glsl" as h{k}')
     lines.append(f"#define HYBRID_SLOTS {len(formulas)}")
     for k in range(len(formulas)):
         lines += [f"#define HYBRID_SLOT_{k}(z, dr) h{k}_map(z, dr)",
-                  f"#define HYBRID_SLOT_{k}_TURN(i) h{k}_slot_turn(i)",
                   f"#define HYBRID_SLOT_{k}_STEP_FACTOR h{k}_step_factor"]
     return lines + [f'#include "{CHAIN_FILE}"']
 
 
 def uniforms(scene) -> dict[str, Any]:
-    """{uniform: value} for every slot's formula parameters and range, under the slot's prefix."""
+    """{uniform: value} for every slot's formula parameters, under the slot's prefix, and the schedule: the
+    slot of each iteration, the same for every pixel (u_hybrid_schedule in core/hybrid.glsl)."""
     values: dict[str, Any] = {}
-    fractals, ranges = catalog.fractals(), slot_unit().params
-    for k, (formula, params, slot) in enumerate(chain(scene)):
-        for prefix, declared, table in ((f"h{k}", fractals[formula].params, params), (f"h{k}_slot", ranges, slot)):
-            for param in declared:
-                if param.uniform:
-                    values[f"{prefix}_{param.key}"] = param.uniform_value(table[param.key])
+    fractals = catalog.fractals()
+    for k, (formula, params, _) in enumerate(chain(scene)):
+        for param in fractals[formula].params:
+            if param.uniform:
+                values[f"h{k}_{param.key}"] = param.uniform_value(params[param.key])
+    slots = schedule(scene.hybrid["slots"], SCHEDULE_LENGTH)
+    values["u_hybrid_schedule"] = tuple(slots + [0] * (SCHEDULE_LENGTH - len(slots)))
     return values
 
 
@@ -78,7 +81,7 @@ def turn(slot: Mapping[str, Any], i: int) -> int:
 
 
 def schedule(slots, count: int) -> list[int]:
-    """The slot that takes each of the first `count` iterations (hybrid_next in core/hybrid.glsl): the
+    """The slot that takes each of the first `count` iterations, by the rule core/hybrid.glsl states: the
     slots take turns in order; a slot whose turn is over, or that is out of its range, passes to the next.
     Shorter than `count` where no slot takes an iteration (the orbit ends there)."""
     order: list[int] = []
