@@ -20,6 +20,7 @@ from .scene_objects import OBJECT_UNIFORM_COMPONENTS, SceneObject, leaves, objec
 from .tables import ReadOnly, SceneError, no_unknown as _no_unknown, table as _table
 
 SHADER_SECTIONS = ("lighting", "colouring", "quality")
+ANIMATION = ("animation", "keys")  # [animation] and [[keys]]: the scene moves (animation/, scene_at)
 
 # Camera coordinates are bounded so that the camera checks and the renderer's basis (differences, squares,
 # cross products, float32 uniforms) cannot overflow; 1e16 is far past the longest ray (max_distance <= 1e7).
@@ -49,6 +50,7 @@ class Scene:
     hybrid: Mapping[str, Any] | None = None  # the section's knobs, and slots: slot 0 (the fractal's) range,
     #                                          then each further slot's formula, params and range
     objects: tuple[SceneObject, ...] = ()  # a scene of objects ([[objects]]) instead of one fractal
+    animation: Any = None  # an animation.Animation ([animation], [[keys]]); animation.scene_at(scene, t) plays it
 
     def __post_init__(self) -> None:
         """Every table stored read-only, however the Scene was built: a Scene is a value (undo, caches and
@@ -85,12 +87,13 @@ class Scene:
             **({HYBRID: {**plain(self.hybrid), "slots": [
                 {**plain(slot), **({"params": plain(slot["params"])} if "params" in slot else {})}
                 for slot in self.hybrid["slots"]]}} if self.hybrid else {}),
+            **(self.animation.to_dict() if self.animation else {}),
         }
 
     def edited(self, section: str, key: str, value: Any) -> Scene:
         """A copy with one value changed, validated like a file would be. `section` is a table of the file
-        (params, camera, lighting, colouring, quality, hybrid), a hybrid's slot hybrid.slots[k] (its formula,
-        from, to, repeat) or hybrid.slots[k].params, or effects (key: an effect, value: its table)."""
+        (params, camera, lighting, colouring, quality, animation, hybrid), a hybrid's slot hybrid.slots[k]
+        (its formula, from, to, repeat) or hybrid.slots[k].params, or effects (key: an effect, value: its table)."""
         data = self.to_dict()
         table = _edited_table(data, section, key)
         table[key] = value
@@ -123,7 +126,10 @@ class Scene:
     def with_camera(self, **values: Any) -> Scene:
         """A copy with camera values changed, checked like a file's [camera] table."""
         _no_unknown(values, tuple(p.key for p in CAMERA.params), "<edit>", "camera")
-        return replace(self, camera=checked_camera({**self.camera, **values}, "<edit>"))
+        camera = checked_camera({**self.camera, **values}, "<edit>")
+        if self.animation:  # its camera keys' views may hang on this camera: validated again
+            return scene_from_dict({**self.to_dict(), "camera": camera}, "<edit>")
+        return replace(self, camera=camera)
 
 
 def checked_camera(values: Any, source: str) -> dict[str, Any]:
@@ -134,7 +140,7 @@ def checked_camera(values: Any, source: str) -> dict[str, Any]:
     return camera
 
 
-EDITABLE = ("params", "camera") + SHADER_SECTIONS + ("effects", HYBRID, f"{HYBRID}.slots[k]",
+EDITABLE = ("params", "camera") + SHADER_SECTIONS + ("effects", "animation", HYBRID, f"{HYBRID}.slots[k]",
                                                       f"{HYBRID}.slots[k].params")
 _SLOT_PATH = re.compile(rf"{HYBRID}\.slots\[(\d+)\](\.params)?")
 
@@ -155,6 +161,8 @@ def _edited_table(data: dict[str, Any], section: Any, key: Any) -> dict[str, Any
         raise SceneError(f"<edit>: [{section}] {shown_name(key)}: expected a key (a string)")
     if section.startswith(HYBRID) and HYBRID not in data:
         raise SceneError(f"<edit>: [{section}]: this scene has no hybrid (a file adds one with a [hybrid] table)")
+    if section == "animation" and section not in data:
+        raise SceneError("<edit>: [animation]: this scene does not move (a file adds an [animation] table)")
     if not slot:
         return data[section]
     slots, k = data[HYBRID]["slots"], int(slot.group(1))
@@ -211,9 +219,15 @@ def scene_from_dict(data: Mapping[str, Any], source: str) -> Scene:
     source = shown_source(source)
     if not isinstance(data, Mapping):
         raise SceneError(f"{source}: expected a table (fractal = ..., [params], ...), got {shown_value(data)}")
-    _no_unknown(data, ("fractal", "params", "camera", "effects", HYBRID, "objects") + SHADER_SECTIONS, source, "")
-    if "objects" in data:
-        return _scene_of_objects(data, source)
+    _no_unknown(data, ("fractal", "params", "camera", "effects", HYBRID, "objects") + SHADER_SECTIONS + ANIMATION, source, "")
+    scene = _scene_of_objects(data, source) if "objects" in data else _scene_of_fractal(data, source)
+    if any(key in data for key in ANIMATION):
+        from .animation import animation_from_data  # here: the animation package imports this module
+        scene = replace(scene, animation=animation_from_data(data, scene, source))
+    return scene
+
+
+def _scene_of_fractal(data: Mapping[str, Any], source: str) -> Scene:
     name = data.get("fractal")
     fractals = catalog.fractals()
     if not isinstance(name, str):
