@@ -13,7 +13,6 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
-from fractalview import catalog
 from fractalview.animation import animation_of, frame_times, scene_at
 from fractalview.animation.curves import EASES, Curve, eased
 from fractalview.animation.rotations import RotationCurve, exp, to_matrix
@@ -78,11 +77,10 @@ def basis(cam) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 POWER_KEYS = [(0.0, 2.5), (1.5, 9.0), (4.0, 5.0), (7.0, 12.0)]
 
 
-@pytest.mark.parametrize("interpolation", ["constant", "linear", "smooth"])
-@pytest.mark.parametrize("ease", EASES)
+@pytest.mark.parametrize("interpolation, ease", [("constant", "none")]
+                         + [(kind, ease) for kind in ("linear", "smooth") for ease in EASES])
 def test_a_track_is_its_key_values_exactly_at_key_times(interpolation, ease):
-    if interpolation == "constant" and ease != "none":
-        pytest.skip("a constant track has no ease")
+    """(A constant track has no ease.)"""
     scene = animated(keys("params.power", POWER_KEYS, interpolation=interpolation, ease=ease)
                      + keys("colouring.base", [(0.0, [0.1, 0.2, 0.3]), (4.0, [0.9, 0.5, 0.25])]))
     for time, power in POWER_KEYS:
