@@ -11,7 +11,7 @@ $(STAMP): pyproject.toml
 	scripts/install-system-deps.sh test
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[test,bench]'
+	$(BIN)/python -m pip install --quiet -e '.[test,bench,video]'
 	touch $(STAMP)
 
 run: $(STAMP)
@@ -23,12 +23,13 @@ test: $(STAMP)
 reference-images: $(STAMP)
 	$(BIN)/python tests/reference_images.py
 
-# What accuracy costs: writes docs/effects.md, docs/accuracy.md (+ plots), docs/mesh.md, docs/stability/
+# What accuracy costs: writes docs/effects.md, docs/accuracy.md (+ plots), docs/mesh.md, docs/animation.md, docs/stability/
 bench: $(STAMP)
 	$(BIN)/fractalview bench scenes
 	$(BIN)/fractalview bench effects
 	$(BIN)/fractalview bench accuracy
 	$(BIN)/fractalview bench mesh
+	$(BIN)/fractalview bench animation
 	$(BIN)/fractalview bench zoom
 
 # Every scene in scenes/ rendered into docs/gallery/ (shown in the README)
@@ -43,6 +44,7 @@ bench-full: $(STAMP)
 	$(BIN)/fractalview bench effects
 	$(BIN)/fractalview bench accuracy --full --size 640x360
 	$(BIN)/fractalview bench mesh --full
+	$(BIN)/fractalview bench animation
 	$(BIN)/fractalview bench zoom
 
 clean:

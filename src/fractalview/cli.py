@@ -1,4 +1,4 @@
-"""The command line: `fractalview [SCENE]`, `fractalview render`, `fractalview list`.
+"""The command line: `fractalview [SCENE]`, `fractalview render`, `fractalview animate`, `fractalview list`.
 
 Every failure the user can cause (a bad scene, an unwritable output, a shader that does not compile)
 ends with one line on stderr and exit status 2, never a traceback. So do the ways a user stops it:
@@ -13,7 +13,7 @@ TYPE_CHECKING = False  # typing.TYPE_CHECKING without importing typing
 if TYPE_CHECKING:
     from .declarations import Param
 
-SUBCOMMANDS = ("render", "list", "bench")
+SUBCOMMANDS = ("render", "animate", "list", "bench")
 MAX_PIXELS = 64 * 10**6  # the frame's float arrays take about 60 bytes a pixel
 STOP_SIGNALS = ("SIGTERM", "SIGHUP")
 SIGPIPE_STATUS = 128 + 13
@@ -48,7 +48,7 @@ def _run(argv: list[str]) -> int:
     user_errors = _user_errors()
     try:
         if argv and argv[0] in SUBCOMMANDS:
-            status = {"render": _render, "list": _list, "bench": _bench}[argv[0]](argv[1:])
+            status = {"render": _render, "animate": _animate, "list": _list, "bench": _bench}[argv[0]](argv[1:])
         else:
             status = _explore(argv)
         sys.stdout.flush()  # a closed pipe shows up here, inside main, not in the interpreter's exit
@@ -184,10 +184,10 @@ def _render(argv: list[str]) -> int:
 
 
 class _progress_bar:
-    """A tqdm bar over tiles that appears only when a render takes more than a moment."""
+    """A tqdm bar over tiles (or frames) that appears only when a render takes more than a moment."""
 
-    def __init__(self, label: str):
-        self.label, self.bar = label, None
+    def __init__(self, label: str, unit: str = "tile"):
+        self.label, self.unit, self.bar = label, unit, None
 
     def __enter__(self):
         return self
@@ -196,12 +196,49 @@ class _progress_bar:
         if self.bar is None:
             from tqdm import tqdm
 
-            self.bar = tqdm(total=total, desc=self.label, unit="tile", delay=0.5, leave=False)
+            self.bar = tqdm(total=total, desc=self.label, unit=self.unit, delay=0.5, leave=False)
         self.bar.update(done - self.bar.n)
 
     def __exit__(self, *exc) -> None:
         if self.bar is not None:
             self.bar.close()
+
+
+def _animate(argv: list[str]) -> int:
+    import argparse
+
+    parser = argparse.ArgumentParser(prog="fractalview animate", description="Render every frame of an animated "
+                                     "scene into an H.264 video (OUT.mp4) or a folder of PNG frames (OUT_DIR/), "
+                                     "which resumes where an interrupted run stopped.")
+    parser.add_argument("scene", help="a .toml scene with an [animation] table")
+    parser.add_argument("-o", "--output", required=True, help="OUT.mp4, or a folder (OUT_DIR/) for frame_00000.png ...")
+    parser.add_argument("--fps", metavar="N", help="frames per second (default: the scene's [animation] fps)")
+    parser.add_argument("--size", type=_size, default=(1280, 720), metavar="WxH",
+                        help="default 1280x720; even for a video")
+    parser.add_argument("--quality", metavar="PRESET", help="apply a quality preset to every frame: draft, preview "
+                        "or final")
+    parser.add_argument("--frames", metavar="A:B", help="only frames A <= i < B, counting from 0 (A: and :B too)")
+    parser.add_argument("--overwrite", action="store_true", help="replace OUT.mp4, or frames in OUT_DIR that hold "
+                        "something else")
+    args = parser.parse_args(argv)
+    import os
+
+    from . import animate, load_scene
+
+    fps = animate.parse_fps(args.fps) if args.fps is not None else None
+    frames = animate.parse_frames(args.frames) if args.frames is not None else (None, None)
+    job = animate.plan(load_scene(args.scene), args.output, args.size, fps, frames, args.quality, args.overwrite,
+                       source=args.scene)
+    count = len(job.indices)
+    with _progress_bar(f"animating {job.width}x{job.height}", unit="frame") as progress:
+        result = animate.run(job, progress)
+    what = f"{job.width}x{job.height}, {job.fps:g} fps, frames {job.first}:{job.stop}, {job.scene.label}"
+    if job.video:
+        print(f"wrote {job.output} ({count} frames, {what}, H.264)")
+    else:
+        kept = f"; {result.kept} already there" if result.kept else ""
+        print(f"wrote {result.rendered} frames to {job.output}{os.sep} ({what}{kept})")
+    return 0
 
 
 def _list(argv: list[str]) -> int:
@@ -250,15 +287,16 @@ def _bench(argv: list[str]) -> int:
     from .scene import SceneError
 
     parser = argparse.ArgumentParser(prog="fractalview bench", description="Measure what quality costs.")
-    parser.add_argument("which", choices=["scenes", "objects", "effects", "accuracy", "zoom", "mesh"],
+    parser.add_argument("which", choices=["scenes", "objects", "effects", "accuracy", "zoom", "mesh", "animation"],
                         help="scenes: every scene's render time; objects: each scene of objects and what each "
                              "object costs; effects: each effect alone against the bare scene; accuracy: every quality knob "
                              "swept against a converged reference; zoom: float against double in a deep zoom; "
-                             "mesh: the ray-marched Menger sponge against a triangle mesh of it")
+                             "mesh: the ray-marched Menger sponge against a triangle mesh of it; animation: "
+                             "frames per second of animate into a video, per animated scene and quality preset")
     parser.add_argument("--fractal", action="append", help="only this fractal (repeatable)")
     parser.add_argument("--size", type=_size, default=None, metavar="WxH",
-                        help="default 1280x720 (scenes), 640x360 (effects, mesh), 320x180 (accuracy)")
-    parser.add_argument("--runs", type=_positive, default=None, help="timed frames per variant, median (default 5)")
+                        help="default 1280x720 (scenes), 640x360 (effects, mesh, animation), 320x180 (accuracy)")
+    parser.add_argument("--runs", type=_positive, default=None, help="timed frames per variant, median (default 5); animation: rounds (default 3)")
     parser.add_argument("--full", action="store_true", help="accuracy: a wider sweep (takes longer)")
     parser.add_argument("--out", type=Path, default=Path("docs"), help="folder for the report (default docs/)")
     parser.add_argument("--baseline", type=Path, metavar="DIR",
@@ -283,6 +321,10 @@ def _bench(argv: list[str]) -> int:
 
         levels = [1, 2, 3, 4, 5] if args.full else [1, 2, 3, 4]
         return mesh.run(args.out, levels, *(args.size or (640, 360)), args.runs or 5)
+    if args.which == "animation":
+        from .bench import animation
+
+        return animation.run(args.out, *(args.size or (640, 360)), rounds=args.runs or 3)
     if args.which == "zoom":
         from .bench import deep_zoom
 
@@ -301,7 +343,7 @@ def _explore(argv: list[str]) -> int:
     from pathlib import Path
 
     parser = argparse.ArgumentParser(
-        prog="fractalview", description="Explore a 3D fractal (subcommands: render, list).")
+        prog="fractalview", description="Explore a 3D fractal (subcommands: render, animate, list, bench).")
     parser.add_argument("scene", nargs="?", help="a .toml scene or a fractalview PNG (default: the Mandelbulb)")
     parser.add_argument("--window", type=_size, metavar="WxH", help="initial window size (default 1280x720)")
     parser.add_argument("--screenshots", type=Path, metavar="DIR", help="folder for screenshots (default screenshots/)")

@@ -1,6 +1,7 @@
 """Writing files without losing anything: never replace silently, write to a temporary name, then publish.
 
-Every output (renders, screenshots, saved scenes, bookmarks) goes through write_atomically. The data goes to
+Every output (renders, screenshots, saved scenes, bookmarks) goes through write_atomically (a video, which its
+encoder writes by name, through temporary_beside and publish, the same steps). The data goes to
 a temporary file beside the output and is flushed to disk before it takes the output's name, so a crash or an
 interrupt leaves either the whole file or nothing. Without overwrite, the step that gives the name is itself
 the check: a hard link, or renameat2 with RENAME_NOREPLACE, fails if anything is there. Checking first and
@@ -9,6 +10,7 @@ renaming after would let a second writer, or a file made by another program in b
 
 from __future__ import annotations
 
+import contextlib
 import ctypes
 import errno
 import functools
@@ -16,6 +18,7 @@ import os
 import secrets
 import stat
 from pathlib import Path
+from typing import Iterator
 
 from .messages import shown_source
 
@@ -48,6 +51,44 @@ def write_atomically(path: str | os.PathLike, data: bytes, overwrite: bool = Fal
         if isinstance(exc, OSError):
             raise OutputError(f"{shown_source(path)}: cannot write: {exc.strerror}") from None
         raise
+    return path
+
+
+@contextlib.contextmanager
+def temporary_beside(path: str | os.PathLike, overwrite: bool = False) -> Iterator[Path]:
+    """For a writer that needs a file name of its own (a video encoder): yields the name of a new, empty
+    temporary file beside path. When the block ends normally the file is published as path (publish);
+    when anything escapes it (an error, KeyboardInterrupt, SystemExit) the temporary is deleted."""
+    path = Path(path)
+    folder = _checked_folder(path, overwrite)
+    fd, tmp = _create_temporary(path, folder)
+    os.close(fd)
+    try:
+        yield tmp
+        publish(tmp, path, overwrite)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+
+
+def publish(tmp: str | os.PathLike, path: str | os.PathLike, overwrite: bool = False) -> Path:
+    """Give a finished temporary file the name path, as write_atomically does: flushed to disk first, then
+    renamed over path (overwrite, keeping its mode) or linked to a name nothing holds. On failure tmp is
+    left where it is (the caller's to delete) and OutputError says why in one line."""
+    tmp, path = Path(tmp), Path(path)
+    try:
+        fd = os.open(tmp, os.O_RDONLY | os.O_CLOEXEC)
+        try:
+            os.fsync(fd)  # else a crash can leave the new name on an empty file
+        finally:
+            os.close(fd)
+        if overwrite:
+            _keep_mode(path, tmp)
+            os.replace(tmp, path)
+        else:
+            _publish_new(tmp, path)
+    except OSError as exc:
+        raise OutputError(f"{shown_source(path)}: cannot write: {exc.strerror}") from None
     return path
 
 

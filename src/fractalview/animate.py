@@ -1,0 +1,351 @@
+"""`fractalview animate`: every frame of an animated scene, into an H.264 video or a folder of PNGs.
+
+A video (OUT.mp4) is encoded in-process with PyAV (yuv420p, so common players play it) into a temporary
+file beside OUT.mp4, published under its name only once it is complete (files.temporary_beside): an error,
+Ctrl-C or SIGTERM deletes the temporary, so no half-valid video ever sits under the final name.
+
+A folder (OUT_DIR/) gets frame_00000.png, frame_00001.png, ..., each written atomically with the scene at
+its time embedded (so `fractalview render FRAME.png` renders that frame again). A file that is there is whole,
+so an interrupted sequence resumes: a frame already there that holds this scene at that time (and this
+size) is kept, not rendered again; one holding anything else is an error unless overwrite is given.
+
+plan() checks everything the user gave before any frame is rendered; run() renders and writes.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import dataclasses
+import math
+import os
+import re
+import tempfile
+import time
+from dataclasses import dataclass
+from fractions import Fraction
+from pathlib import Path
+from typing import Callable
+
+from .files import OutputError, temporary_beside
+from .messages import shown_source
+from .scene import Scene, SceneError
+
+VIDEO_SUFFIX = ".mp4"
+X264_OPTIONS = {"crf": "18", "preset": "medium"}  # crf 18: about visually lossless (x264's guide)
+ProgressCallback = Callable[[int, int], None]
+FrameCallback = Callable[[int, float, float], None]  # frame index, seconds for all of it, of which the render
+
+
+@dataclass(frozen=True)
+class Job:
+    scene: Scene  # the animated scene as loaded
+    output: Path
+    video: bool  # else a folder of PNG frames
+    width: int
+    height: int
+    fps: float
+    times: tuple[float, ...]  # every frame's time, the whole animation
+    first: int  # frames first <= i < stop are rendered
+    stop: int
+    quality: str | None
+    overwrite: bool
+
+    @property
+    def indices(self) -> range:
+        return range(self.first, self.stop)
+
+    def frame_scene(self, index: int) -> Scene:
+        """The plain scene of frame `index`: the animation at its time, with the quality preset over it.
+        This is what is rendered and what a PNG frame embeds."""
+        from .animation import scene_at
+        from .presets import with_preset
+
+        scene = scene_at(self.scene, self.times[index])
+        return with_preset(scene, self.quality) if self.quality else scene
+
+    def frame_path(self, index: int) -> Path:
+        digits = max(5, len(str(len(self.times) - 1)))
+        return self.output / f"frame_{index:0{digits}d}.png"
+
+
+@dataclass
+class Result:
+    rendered: int = 0
+    kept: int = 0  # PNG frames already there, as they would be rendered
+
+
+# --- the animation package, as this job uses it ------------------------------------------------------
+
+def _max_fps() -> float:
+    from .animation.parse import TIMING  # [animation] fps's declared range: --fps has the same
+
+    return next(p.max for p in TIMING if p.key == "fps")
+
+
+def _with_fps(scene: Scene, fps: float) -> Scene:
+    """The animation at another frame rate: the same motion, frames at t = i / fps."""
+    return dataclasses.replace(scene, animation=dataclasses.replace(scene.animation, fps=fps))
+
+
+def _frame_times(scene: Scene) -> tuple[float, ...]:
+    from .animation import frame_times
+
+    return tuple(frame_times(scene))
+
+
+# --- checking what the user gave ---------------------------------------------------------------------
+
+def parse_fps(text: str) -> float:
+    """--fps: a number of frames per second, more than 0 and at most what [animation] fps allows."""
+    try:
+        fps = float(text)
+    except ValueError:
+        fps = math.nan
+    if not (0.0 < fps <= _max_fps()):
+        raise SceneError(f"--fps: expected a number of frames per second above 0 and at most {_max_fps():g}, "
+                         f"got {text!r}")
+    return fps
+
+
+def parse_frames(text: str) -> tuple[int | None, int | None]:
+    """--frames A:B: frames A <= i < B; either may be left out (the first frame, the end)."""
+    match = re.fullmatch(r"\s*(\d*)\s*:\s*(\d*)\s*", text)
+    if not match:
+        raise SceneError(f"--frames: expected A:B, frames A <= i < B counting from 0 (either may be left out), got {text!r}")
+    first, stop = (int(g) if g else None for g in match.groups())
+    return first, stop
+
+
+def output_kind(output: str | os.PathLike) -> bool:
+    """True for a video (a .mp4 name), False for a folder (one that exists, or a name ending in /)."""
+    text = os.fspath(output)
+    path = Path(text)
+    if "\0" in text:  # the system calls would raise ValueError: no file can have such a name
+        raise OutputError(f"{shown_source(path)}: a file name cannot hold a NUL character")
+    if path.suffix.lower() == VIDEO_SUFFIX:
+        return True
+    if path.is_dir() or text.endswith(("/", os.sep)):
+        return False
+    raise OutputError(f"{shown_source(path)}: the output is a video (a .mp4 name) or a folder for PNG frames "
+                      "(an existing folder, or a name ending in /)")
+
+
+def plan(scene: Scene, output: str | os.PathLike, size: tuple[int, int], fps: float | None = None,
+         frames: tuple[int | None, int | None] = (None, None), quality: str | None = None,
+         overwrite: bool = False, source: str = "<scene>") -> Job:
+    """Check everything (scene, fps, frame range, size, output) before any frame is rendered."""
+    video = output_kind(output)
+    if scene.animation is None:
+        raise SceneError(f"{shown_source(source)}: [animation]: this scene does not move (no [animation] table "
+                         "with duration and fps); render a still with `fractalview render`")
+    if fps is not None:
+        scene = _with_fps(scene, fps)
+    fps = scene.animation.fps
+    times = _frame_times(scene)
+    count = len(times)
+    first, stop = frames
+    first = 0 if first is None else first
+    stop = count if stop is None else stop
+    if not 0 <= first < stop <= count:
+        raise SceneError(f"--frames {first}:{stop}: out of range: the animation has {count} frames at {fps:g} fps "
+                         f"(0:{count}), and A must be below B")
+    if quality is not None:
+        from .presets import presets, with_preset
+
+        if quality not in presets():
+            with_preset(scene, quality)  # raises the one-line error naming the known presets
+    width, height = size
+    output = Path(output)
+    if video:
+        _pyav()  # installed? (before anything is rendered)
+        if width % 2 or height % 2:
+            raise SceneError(f"--size {width}x{height}: H.264 in yuv420p needs an even width and height "
+                             f"(try {width + width % 2}x{height + height % 2})")
+        if os.path.lexists(output) and not overwrite:  # fail before rendering, not after (a dangling link too)
+            raise OutputError(f"{shown_source(output)}: already exists (pass --overwrite to replace it)")
+        _check_video_folder(output)
+    else:
+        _make_folder(output)
+    return Job(scene, output, video, width, height, fps, times, first, stop, quality, overwrite)
+
+
+def _check_video_folder(output: Path) -> None:
+    if output.is_dir():
+        raise OutputError(f"{shown_source(output)}: is a folder, not a file name")
+    if not output.parent.is_dir():
+        raise OutputError(f"{shown_source(output)}: folder {shown_source(output.parent)} does not exist")
+    _check_writable(output.parent, output)
+
+
+def _make_folder(folder: Path) -> None:
+    if os.path.lexists(folder) and not folder.is_dir():
+        raise OutputError(f"{shown_source(folder)}: exists and is not a folder")
+    if not folder.is_dir():
+        if not folder.parent.is_dir():
+            raise OutputError(f"{shown_source(folder)}: folder {shown_source(folder.parent)} does not exist")
+        try:
+            folder.mkdir()
+        except FileExistsError:
+            pass
+        except OSError as exc:
+            raise OutputError(f"{shown_source(folder)}: cannot create the folder: {exc.strerror}") from None
+    _check_writable(folder, folder)
+
+
+def _check_writable(folder: Path, output: Path) -> None:
+    """Fail before rendering if no file can be made in folder (an unnamed one: nothing is left behind)."""
+    try:
+        tempfile.TemporaryFile(dir=folder).close()
+    except OSError as exc:
+        raise OutputError(f"{shown_source(output)}: cannot write in {shown_source(folder)}: {exc.strerror}") from None
+
+
+# --- rendering ---------------------------------------------------------------------------------------
+
+def run(job: Job, progress: ProgressCallback | None = None, on_frame: FrameCallback | None = None) -> Result:
+    """Render job's frames and write them; progress(done, total) after each frame rendered."""
+    if job.video:
+        return _write_video(job, progress, on_frame)
+    return _write_frames(job, progress, on_frame)
+
+
+def _render(job: Job, scene: Scene):
+    """The frame's colour, float sRGB H x W x 3."""
+    from . import render
+
+    return render(scene, job.width, job.height).color
+
+
+def _write_frames(job: Job, progress: ProgressCallback | None, on_frame: FrameCallback | None) -> Result:
+    from .image_io import save_png
+
+    result = Result()
+    todo = []
+    for index in job.indices:  # every frame already there is checked before anything is rendered
+        scene = job.frame_scene(index)
+        path = job.frame_path(index)
+        if os.path.lexists(path):
+            problem = _other_frame(path, scene, job)
+            if problem is None:
+                result.kept += 1
+                continue
+            if not job.overwrite:
+                raise OutputError(f"{shown_source(path)}: {problem}, not frame {index} of this scene "
+                                  f"(t = {job.times[index]:g} s, {job.width}x{job.height}); pass --overwrite "
+                                  "to replace it")
+        todo.append((index, scene, path))
+    for done, (index, scene, path) in enumerate(todo, start=1):
+        start = time.perf_counter()
+        colour = _render(job, scene)
+        rendered = time.perf_counter()
+        save_png(path, colour, scene, overwrite=job.overwrite)
+        result.rendered += 1
+        if on_frame:
+            on_frame(index, time.perf_counter() - start, rendered - start)
+        if progress:
+            progress(done, len(todo))
+    return result
+
+
+def _other_frame(path: Path, scene: Scene, job: Job) -> str | None:
+    """None if the PNG at path is this frame (its embedded scene, its size), else what it is instead."""
+    from PIL import Image
+
+    from .scene_io import load_scene, scene_to_toml
+
+    try:
+        embedded = load_scene(path)
+    except SceneError:
+        return "is not a fractalview PNG"
+    if scene_to_toml(embedded) != scene_to_toml(scene):
+        return "holds another scene"
+    try:
+        with Image.open(path) as image:  # reads the header only
+            size = image.size
+    except OSError:
+        return "is not a readable PNG"
+    if size != (job.width, job.height):
+        return f"is {size[0]}x{size[1]}"
+    return None
+
+
+def _write_video(job: Job, progress: ProgressCallback | None, on_frame: FrameCallback | None) -> Result:
+    av = _pyav()
+    from .image_io import to_8bit
+
+    result = Result()
+    total = len(job.indices)
+    with temporary_beside(job.output, job.overwrite) as tmp:
+        try:
+            container = av.open(str(tmp), "w", format="mp4", options={"movflags": "+faststart"})
+        except (av.FFmpegError, OSError) as exc:
+            raise OutputError(f"{shown_source(job.output)}: cannot write: {_reason(exc)}") from None
+        try:
+            stream = _video_stream(container, job)
+            interpolation = _accurate(av)
+            for done, index in enumerate(job.indices, start=1):
+                start = time.perf_counter()
+                scene = job.frame_scene(index)
+                rendering = time.perf_counter()
+                colour = _render(job, scene)
+                rendered = time.perf_counter()
+                colour = to_8bit(colour)
+                frame = av.VideoFrame.from_ndarray(colour, format="rgb24")
+                frame = frame.reformat(format="yuv420p", dst_colorspace="ITU709", dst_color_range="MPEG",
+                                       interpolation=interpolation)
+                frame.pts = done - 1
+                container.mux(stream.encode(frame))
+                result.rendered += 1
+                if on_frame:
+                    on_frame(index, time.perf_counter() - start, rendered - rendering)
+                if progress:
+                    progress(done, total)
+            container.mux(stream.encode(None))  # what the encoder still holds (B-frames, lookahead)
+        except BaseException as exc:
+            with contextlib.suppress(Exception):  # the temporary is deleted anyway: keep the first error
+                container.close()
+            if isinstance(exc, (av.FFmpegError, OSError)):
+                raise OutputError(f"{shown_source(job.output)}: cannot write the video: {_reason(exc)}") from None
+            raise
+        try:
+            container.close()  # the index (moov), moved to the front for streaming (faststart)
+        except (av.FFmpegError, OSError) as exc:
+            raise OutputError(f"{shown_source(job.output)}: cannot write the video: {_reason(exc)}") from None
+    return result
+
+
+def _video_stream(container, job: Job):
+    """An H.264 stream at job's fps, yuv420p, tagged BT.709 (what the frames are converted with)."""
+    rate = Fraction(job.fps).limit_denominator(1001)
+    stream = container.add_stream("libx264", rate=rate, options=dict(X264_OPTIONS))
+    stream.width, stream.height, stream.pix_fmt = job.width, job.height, "yuv420p"
+    stream.codec_context.time_base = 1 / rate
+    context = stream.codec_context
+    for name, value in (("colorspace", 1), ("color_primaries", 1), ("color_trc", 1), ("color_range", 1)):
+        with contextlib.suppress(AttributeError, TypeError, ValueError):  # older PyAV: untagged, still plays
+            setattr(context, name, value)
+    return stream
+
+
+def _accurate(av):
+    """swscale's accurate rounding for RGB to yuv420p: without it every channel comes back about 0.2 of a
+    level off on average, a bias a still render comparison sees. Older PyAV: its default."""
+    try:
+        from av.video.reformatter import Interpolation
+
+        return Interpolation.BILINEAR | Interpolation.ACCURATE_RND
+    except (ImportError, AttributeError, TypeError):
+        return None
+
+
+def _pyav():
+    try:
+        import av
+    except ImportError:
+        raise OutputError("writing a video needs PyAV: pip install 'fractalview[video]' (or pip install av); "
+                          "a folder output (OUT_DIR/) writes PNG frames without it") from None
+    return av
+
+
+def _reason(exc: BaseException) -> str:
+    return getattr(exc, "strerror", None) or str(exc)
