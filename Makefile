@@ -23,9 +23,11 @@ test: $(STAMP)
 reference-images: $(STAMP)
 	$(BIN)/python tests/reference_images.py
 
-# What accuracy costs: writes docs/effects.md, docs/accuracy.md (+ plots), docs/mesh.md, docs/animation.md, docs/stability/
+# What accuracy costs: writes docs/scenes.md, docs/objects.md, docs/effects.md, docs/accuracy.md (+ plots),
+# docs/mesh.md, docs/animation.md, docs/stability/
 bench: $(STAMP)
 	$(BIN)/fractalview bench scenes
+	$(BIN)/fractalview bench objects
 	$(BIN)/fractalview bench effects
 	$(BIN)/fractalview bench accuracy
 	$(BIN)/fractalview bench mesh
@@ -41,6 +43,7 @@ gallery: $(STAMP)
 
 bench-full: $(STAMP)
 	$(BIN)/fractalview bench scenes
+	$(BIN)/fractalview bench objects
 	$(BIN)/fractalview bench effects
 	$(BIN)/fractalview bench accuracy --full --size 640x360
 	$(BIN)/fractalview bench mesh --full
