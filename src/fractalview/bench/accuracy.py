@@ -7,8 +7,6 @@ docs/accuracy.csv, docs/accuracy.md and one plot per fractal (error against time
 
 from __future__ import annotations
 
-import csv
-import io
 from pathlib import Path
 from typing import Any
 
@@ -19,6 +17,7 @@ from ..renderer import Renderer
 from ..scene import Scene, scene_from_dict
 from ..scene_io import load_scene
 from .metrics import image_error, pareto_front
+from .csv_table import write_csv
 from .timing import frame_seconds, machine_description
 
 # Values tried for each [quality] knob. The default of each is always among them.
@@ -113,14 +112,6 @@ def _is_default(scene: Scene, knob: str, value: Any) -> bool:
         effect, key = knob.split(".")
         return scene.effects[effect][key] == value
     return scene.quality.get(knob) == value
-
-
-def write_csv(rows: list[dict], path: Path) -> None:
-    buffer = io.StringIO()
-    writer = csv.DictWriter(buffer, fieldnames=list(rows[0]))
-    writer.writeheader()
-    writer.writerows(rows)
-    path.write_text(buffer.getvalue())
 
 
 def plot(rows: list[dict], fractal: str, path: Path) -> None:

@@ -7,9 +7,7 @@ its program (when the preset changes the shader), so it is given apart; fps is o
 
 from __future__ import annotations
 
-import csv
 import dataclasses
-import io
 import os
 import statistics
 import tempfile
@@ -21,6 +19,7 @@ from ..paths import scenes_dir
 from ..presets import presets
 from ..scene import SceneError
 from ..scene_io import load_scene
+from .csv_table import write_csv
 from .timing import machine_description
 
 FRAMES = 24
@@ -86,11 +85,7 @@ def _one_run(scene, path: Path, preset: str, output: Path, width: int, height: i
 
 def write(rows: list[dict], folder: Path, header: str) -> None:
     folder.mkdir(parents=True, exist_ok=True)
-    buffer = io.StringIO()
-    writer = csv.DictWriter(buffer, fieldnames=list(rows[0]))
-    writer.writeheader()
-    writer.writerows(rows)
-    (folder / "animation.csv").write_text(buffer.getvalue())
+    write_csv(rows, folder / "animation.csv")
     lines = [header, "", "| scene | preset | frames | frames per second (rounds: lowest - highest) | median ms per "
              "frame | of which the render | first frame ms | whole run s | video KB |",
              "|---|---|---:|---:|---:|---:|---:|---:|---:|"]

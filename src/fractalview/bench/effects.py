@@ -3,8 +3,6 @@ the composed shader, and the DE evaluations per pixel. Writes docs/effects.md an
 
 from __future__ import annotations
 
-import csv
-import io
 from pathlib import Path
 
 from .. import catalog
@@ -13,6 +11,7 @@ from ..renderer import Renderer
 from ..scene import Scene
 from ..scene_io import load_scene
 from ..shader_build import fragment_source
+from .csv_table import write_csv
 from .timing import frame_seconds, machine_description
 
 
@@ -63,11 +62,7 @@ def measure(renderer: Renderer, fractals: list[str], width: int, height: int, ru
 
 def write(rows: list[dict], folder: Path, header: str) -> None:
     folder.mkdir(parents=True, exist_ok=True)
-    buffer = io.StringIO()
-    writer = csv.DictWriter(buffer, fieldnames=list(rows[0]))
-    writer.writeheader()
-    writer.writerows(rows)
-    (folder / "effects.csv").write_text(buffer.getvalue())
+    write_csv(rows, folder / "effects.csv")
     lines = [header, "", "| fractal | variant | ms per frame | x bare | DE evals / pixel "
              "(march + normal + shadows + occlusion) | shader bytes |", "|---|---|---:|---:|---:|---:|"]
     lines += [f"| {r['fractal']} | {r['variant']} | {r['ms']} | {r['ratio_to_bare']} | "
