@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: run test reference-images bench bench-full gallery clean
+.PHONY: run test reference-images bench bench-full gallery clip clean
 
 $(STAMP): pyproject.toml
 	scripts/install-system-deps.sh test
@@ -40,6 +40,12 @@ gallery: $(STAMP)
 	for scene in scenes/*.toml; do \
 	  $(BIN)/fractalview render $$scene -o docs/gallery/$$(basename $$scene .toml).png --size 640x360 --overwrite || exit 1; \
 	done
+
+# The README's clip: the Menger orbit as a GIF under 2 MB (256x144, 12 fps, draft quality)
+clip: $(STAMP)
+	rm -rf build/clip && mkdir -p build
+	$(BIN)/fractalview animate scenes/anim_menger_orbit.toml -o build/clip/ --size 256x144 --fps 12 --quality draft
+	$(BIN)/python scripts/frames_to_gif.py build/clip docs/menger_orbit.gif 12
 
 bench-full: $(STAMP)
 	$(BIN)/fractalview bench scenes
