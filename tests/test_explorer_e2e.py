@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 import fractalview
+from fractalview.animation import scene_at
 from fractalview.reference import reference
 from conftest import ROOT
 from e2e_x11 import Explorer, XServer, image, surface_share, wait_for
@@ -322,4 +323,49 @@ def test_objects_are_hidden_copied_and_added_from_the_panel(explorers):
 
     app.key("ctrl+z")
     assert app.steady_scene(added, "undo to take the box away") == copied
+    assert app.close() == 0, app.text_output()
+
+
+def test_timeline_plays_scrubs_screenshots_its_time_and_sets_a_key_undone(explorers):
+    morph = ROOT / "scenes" / "anim_power_morph.toml"
+    app = explorers(morph)
+    animated = fractalview.load_scene(morph)
+    opened = app.steady_scene()
+    assert app.ui()["time"] == 0.0 and not app.ui()["playing"]
+
+    # play: time runs on by itself (the UI map still shows the animated scene, with its keys)
+    app.click(*centre(app.reveal("timeline.play")))
+    app.wait(lambda: app.ui()["playing"] and app.ui()["time"] > 0.5, 60, "the timeline to play")
+    playing = app.ui()
+    assert playing["scene"] == opened and playing["phase"] == "moving"  # drawn as previews while it plays
+    app.click(*centre(app.widget("timeline.play")))
+    app.wait(lambda: not app.ui()["playing"], 30, "the timeline to pause")
+    paused = app.ui()["time"]
+    app.frames_pass(3)
+    assert app.ui()["time"] == paused
+
+    # scrub: a click on the time slider at 70% of its width jumps there
+    x0, y0, sw, sh = app.reveal("timeline.scrub")
+    app.click(x0 + sw * 0.7, y0 + sh / 2)
+    t = app.wait(lambda: (lambda ui: ui["time"] if abs(ui["time"] - 0.7 * 12.0) < 1.0 else None)(app.ui()),
+                 30, "the scrub to move the time")
+    app.frames_pass(3)
+    assert app.ui()["time"] == t and not app.ui()["playing"]
+
+    # a screenshot carries the scene at that time, not the animated one
+    png = app.screenshot()
+    assert_shows_its_scene(png)
+    shot = fractalview.load_scene(png)
+    assert shot.animation is None
+    assert shot.params["power"] == pytest.approx(scene_at(animated, t).params["power"])
+    assert shot.params["power"] != pytest.approx(animated.params["power"])
+    assert shot.camera["position"] == pytest.approx(scene_at(animated, t).camera["position"])
+
+    # set key: a fourth key at the current time; undo takes it away
+    app.click(*centre(app.reveal("timeline.set_key")))
+    keyed = app.wait(lambda: (lambda s: s if len(s.get("keys", [])) == 4 else None)(app.ui()["scene"]), 30,
+                     "a key to be set")
+    assert [k["time"] for k in keyed["keys"]] == sorted([0.0, 6.0, 12.0, round(t, 4)])
+    app.key("ctrl+z")
+    assert app.steady_scene(keyed, "undo to take the key away") == opened
     assert app.close() == 0, app.text_output()

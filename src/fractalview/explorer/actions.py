@@ -132,6 +132,8 @@ class Actions:
                 self._screenshot(args[0])
             elif kind == "toggle_panel":
                 self.panel.visible = not self.panel.visible
+            elif kind == "timeline":
+                self._timeline(*args)
             elif kind == "quit":
                 self.quit = True
         except (SceneError, OutputError) as exc:
@@ -140,6 +142,25 @@ class Actions:
         else:
             if kind not in ("open", "save", "screenshot"):
                 self.load_problem = ""
+
+    def _timeline(self, verb: str, *args) -> None:
+        timeline, scene = self.timeline, self.scene
+        if verb == "play":
+            timeline.play(scene, args[0])
+        elif verb == "loop":
+            timeline.loop = bool(args[0])
+        elif verb == "seek":
+            timeline.seek(scene, args[0])
+        elif verb in ("previous_key", "next_key"):
+            t = getattr(timeline, verb)(scene)
+            if t is not None:
+                timeline.seek(scene, t)
+        elif verb == "set_key":
+            self.scene = timeline.set_key(scene)
+            self.message = f"key at {timeline.time:g} s"
+        elif verb == "delete_key":
+            self.scene = timeline.delete_key(scene)
+            self.message = f"deleted the key at {timeline.time:g} s" if self.scene is not scene else "no key here"
 
     def _set_camera(self, camera) -> None:
         self.scene = self.scene.with_camera(**{k: camera[k] for k in ("position", "target", "up", "fov")})
@@ -150,6 +171,7 @@ class Actions:
             raise SceneError("open: type the path of a .toml scene or a fractalview PNG first")
         scene = load_scene(user_path(path))  # a SceneError leaves the current scene in place
         self.scene, self.source = scene, path
+        self.timeline.playing, self.timeline.time = False, 0.0
         self.home_camera = dict(scene.camera)
         self.undo.push(scene)
         self.panel.fields.save_path = save_path(scene, path)
@@ -169,11 +191,11 @@ class Actions:
         w, h = self.framebuffer_size
         size, samples = (w * scale, h * scale), self.shot_samples
         converged = (self.scheduler.phase == CONVERGED and self.scheduler.accumulated == samples
-                     and self._drawn is not None and self._drawn[0] == self.scene and size == self.view.size)
+                     and self._drawn is not None and self._drawn[0] == self.shown and size == self.view.size)
         if converged and not self.programs.error:
-            self._write_screenshot(self.view.read_accumulation(), screenshots.shot_scene(self.scene, samples))
+            self._write_screenshot(self.view.read_accumulation(), screenshots.shot_scene(self.shown, samples))
         else:
-            self.screenshot = screenshots.ScreenshotJob(self.scene, size, samples, self.scheduler.tile_side())
+            self.screenshot = screenshots.ScreenshotJob(self.shown, size, samples, self.scheduler.tile_side())
             self.message = f"rendering a {size[0]}x{size[1]} screenshot..."
 
     def _write_screenshot(self, colour, scene: Scene) -> None:

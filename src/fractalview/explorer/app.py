@@ -38,6 +38,7 @@ from .programs import Programs  # noqa: E402
 from .progressive import Scheduler  # noqa: E402
 from .settings import Settings  # noqa: E402
 from .surface import closest_approach, distance_function  # noqa: E402
+from .timeline import Timeline  # noqa: E402
 from .undo import UndoStack  # noqa: E402
 
 
@@ -74,6 +75,7 @@ class App(Actions):
         self.still_samples = settings.samples
         self.quit = False
         self.undo = UndoStack(scene)
+        self.timeline = Timeline()  # the time drawn, for a scene with an [animation] table
         self.frame_budget_s = settings.budget_s  # for the whole frame; the fractal gets what is left
         self.scheduler = Scheduler(budget_s=settings.budget_s)
         self.effect_costs = EffectCosts()
@@ -162,17 +164,20 @@ class App(Actions):
     def _idle(self) -> bool:
         measuring = self.effect_costs.measuring and not self.problems()
         return not (self.scheduler.busy or self.screenshot or measuring or self.input.held
-                    or self.undo.current != self.scene)
+                    or self.undo.current != self.scene or self.timeline.playing)
 
     def frame(self, now: float, dt: float) -> tuple[float, int]:
         self.backend.process_inputs()
         imgui.new_frame()  # first: it decides whether the pointer is over the panel (Input.take)
         gathered = self.input.take()
+        playing = self.timeline.playing  # since the last frame: it moves on by the wall time that frame took
         self._handle_input(gathered, dt)
         intents = self.panel.draw(self)
         imgui.render()
         for intent in intents:
             self._apply(intent)
+        if playing:
+            self.timeline.advance(self.scene, dt)
         changed_files = self.watcher.changed()
         if changed_files:
             self._reload(changed_files)
@@ -199,8 +204,13 @@ class App(Actions):
 
     shot_samples = samples
 
+    @property
+    def shown(self) -> Scene:
+        """The scene drawn: the app's at the timeline's time (the app's own when it does not move)."""
+        return self.timeline.scene_now(self.scene)
+
     def _draw_fractal(self, now: float, size: tuple[int, int]) -> tuple[float, int]:
-        scene = self.scene
+        scene = self.shown  # a new one each frame while playing: the scheduler sees the view moving
         pair = self.programs.get(scene)
         if pair is None:  # nothing has ever compiled: nothing to draw
             return 0.0, 0
@@ -268,7 +278,7 @@ class App(Actions):
             return 0.0
         cost = self.scheduler.cost
         used = 0.0
-        while (m := self.effect_costs.next(self.scene, size, int(self.scheduler.budget_s / max(cost.per_pixel, 1e-12)),
+        while (m := self.effect_costs.next(self.shown, size, int(self.scheduler.budget_s / max(cost.per_pixel, 1e-12)),
                                            self.scheduler.tile_side())) is not None:
             if used > 0.0 and spent + used + cost.high * m.pixels > self.scheduler.budget_s:
                 break
@@ -299,17 +309,19 @@ class App(Actions):
         return glfw.get_framebuffer_size(self.window)
 
     def _distance(self, point) -> float:
-        key = (self.scene.fractal, repr(self.scene.params), repr(self.scene.hybrid), repr(self.scene.objects),
-               self.scene.quality["iterations"])
+        scene = self.shown
+        key = (scene.fractal, repr(scene.params), repr(scene.hybrid), repr(scene.objects),
+               scene.quality["iterations"])
         if self._distance_for is None or self._distance_for[0] != key:
-            self._distance_for = (key, distance_function(self.scene))
+            self._distance_for = (key, distance_function(scene))
         return self._distance_for[1](point)
 
     def _update_distance(self) -> None:
-        if self._distance_scene is not self.scene:
-            self._distance_scene = self.scene
-            self.controller.min_distance = closest_approach(self.scene)
-            self.camera_distance = self._distance(self.scene.camera["position"])
+        scene = self.shown
+        if self._distance_scene is not scene:
+            self._distance_scene = scene
+            self.controller.min_distance = closest_approach(scene)
+            self.camera_distance = self._distance(scene.camera["position"])
 
     # --- for automation: the frame log and the widget map -------------------------------------------------
 
@@ -331,7 +343,8 @@ class App(Actions):
         data = {"frame": self._frames_drawn, "window": list(self.window_size), "widgets": self.panel.rects,
                 "scene": self.scene.to_dict(), "phase": self.scheduler.phase, "problems": self.problems(),
                 "typing": imgui.get_io().want_text_input, "message": self.message,
-                "fields": {"open": self.panel.fields.open_path, "save": self.panel.fields.save_path}}
+                "fields": {"open": self.panel.fields.open_path, "save": self.panel.fields.save_path},
+                "time": self.timeline.time, "playing": self.timeline.playing}
         tmp = path.with_name(path.name + ".tmp")
         tmp.write_text(json.dumps(data))
         os.replace(tmp, path)

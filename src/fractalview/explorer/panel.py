@@ -4,7 +4,8 @@ applies: ("set", where, key, value) with where ("params",), ("camera",), (SECTIO
 ("effects", NAME), ("fractal", name), ("effect", name, on), or a command such as
 ("open", path), ("save", path, overwrite), ("screenshot", scale), ("bookmark", name), ("goto", mark),
 ("forget", mark), ("reset_view",), ("undo",), ("redo",), ("mode", mode), ("speed", value),
-("stop_at_surface", on), ("budget_ms", value), ("still_samples", n), ("quit",).
+("stop_at_surface", on), ("budget_ms", value), ("still_samples", n), ("quit",), and the timeline's
+("timeline", VERB, ...) (timeline_panel.py).
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ from imgui_bundle import imgui
 from .. import catalog, hybrid_build
 from ..declarations import Param
 from ..scene import CAMERA, HYBRID, SHADER_SECTIONS, section_params
-from . import objects_panel
+from . import objects_panel, timeline_panel
 from .camera_controller import FLY, ORBIT
 from .widgets import Widgets
 
@@ -75,6 +76,7 @@ class Panel:
         if expanded:
             imgui.push_item_width(-imgui.get_window_width() * 0.38)
             self._status(app, intents)
+            timeline_panel.draw(self, app, intents)
             if app.scene.objects:
                 objects_panel.draw(self, app, intents)
             else:
