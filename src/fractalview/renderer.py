@@ -11,6 +11,7 @@ import numpy as np
 
 from . import catalog, hybrid_build, tree_build
 from .context import get_context
+from .camera_frame import view_frame
 from .frame import Frame
 from .scene import Scene
 from .shader_build import ShaderError, explain_compile_error, fragment_source, vertex_source
@@ -192,11 +193,7 @@ def _jitter(sample: int) -> tuple[float, float]:
 
 def _camera_uniforms(camera) -> dict[str, object]:
     position = np.asarray(camera["position"], np.float64)
-    forward = np.asarray(camera["target"], np.float64) - position
-    forward /= np.linalg.norm(forward)
-    right = np.cross(forward, np.asarray(camera["up"], np.float64))
-    right /= np.linalg.norm(right)
-    up = np.cross(right, forward)
+    forward, right, up = view_frame(position, camera["target"], camera["up"])
     return {
         "u_cam_pos": tuple(position), "u_cam_forward": tuple(forward), "u_cam_right": tuple(right),
         "u_cam_up": tuple(up), "u_world_up": tuple(np.asarray(camera["up"]) / np.linalg.norm(camera["up"])), "u_tan_half_fov": math.tan(math.radians(camera["fov"]) / 2.0),

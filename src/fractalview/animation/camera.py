@@ -28,6 +28,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
+from ..camera_frame import FrameError, view_frame
 from ..scene import REACH
 from .curves import Curve, held
 from .model import Animation
@@ -65,16 +66,11 @@ class CameraPath:
             position, target = self._native(key.time)
             up = np.asarray(held([k.time for _, k in ups], [k.values["camera.up"] for _, k in ups], key.time)
                             if ups else base["up"], np.float64)
-            forward = target - position
-            length = float(np.linalg.norm(forward))
-            if not 1e-9 * max(1.0, float(np.abs(position).max())) < length < math.inf:
-                raise FrameProblem(index, "camera.target", "must differ from the position (of this key's view)")
-            forward /= length
-            right = np.cross(forward, up)
-            if np.linalg.norm(right) <= 1e-9 * np.linalg.norm(up):
-                raise FrameProblem(index, "camera.up", "must not be parallel to this key's view direction (or zero)")
-            right /= np.linalg.norm(right)
-            frame_up = np.cross(right, forward)
+            try:
+                forward, right, frame_up = view_frame(position, target, up)
+            except FrameError as exc:
+                raise FrameProblem(index, f"camera.{exc.key}", f"{exc} (of this key's view)") from None
+            length = float(np.linalg.norm(target - position))
             times.append(key.time)
             frames.append(from_matrix(np.column_stack([right, frame_up, -forward])))
             distances.append(math.log(length))

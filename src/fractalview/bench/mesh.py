@@ -16,6 +16,7 @@ from pathlib import Path
 import moderngl
 import numpy as np
 
+from ..camera_frame import view_frame
 from ..image_io import save_png
 from ..paths import scenes_dir
 from ..renderer import Renderer
@@ -103,11 +104,7 @@ def sponge_mesh(level: int) -> tuple[np.ndarray, np.ndarray]:
 
 def view_projection(camera, aspect: float) -> np.ndarray:
     eye = np.asarray(camera["position"], np.float64)
-    forward = np.asarray(camera["target"], np.float64) - eye
-    forward /= np.linalg.norm(forward)
-    right = np.cross(forward, camera["up"])
-    right /= np.linalg.norm(right)
-    up = np.cross(right, forward)
+    forward, right, up = view_frame(eye, camera["target"], camera["up"])
     view = np.identity(4)
     view[0, :3], view[1, :3], view[2, :3] = right, up, -forward
     view[:3, 3] = -view[:3, :3] @ eye
