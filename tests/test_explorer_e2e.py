@@ -369,3 +369,59 @@ def test_timeline_plays_scrubs_screenshots_its_time_and_sets_a_key_undone(explor
     app.key("ctrl+z")
     assert app.steady_scene(keyed, "undo to take the key away") == opened
     assert app.close() == 0, app.text_output()
+
+
+def test_timeline_keys_an_edit_records_a_flight_and_plays_by_keys(explorers):
+    morph = ROOT / "scenes" / "anim_power_morph.toml"
+    app = explorers(morph)
+    opened = app.steady_scene()
+
+    # Right: to the next key (6 s); the power there is keyed (12)
+    app.key("Right")
+    app.wait(lambda: app.ui()["time"] == 6.0, 30, "Right to go to the next key")
+    # drag the power slider: an edit at this time only, shown, not yet in the scene
+    x0, y0, sw, sh = app.reveal("params.power")
+    app.drag((x0 + sw * 0.9, y0 + sh / 2), (x0 + sw * 0.4, y0 + sh / 2))
+    app.wait(lambda: app.ui()["edits"] == ["params.power"], 30, "the power to be edited at 6 s")
+    assert app.ui()["scene"] == opened
+    assert "timeline.edits" in app.ui()["widgets"]
+    # I: keyed
+    app.key("i")
+    keyed = app.wait(lambda: (lambda s: s if s != opened else None)(app.ui()["scene"]), 30, "I to set a key")
+    power_at_6 = next(k for k in keyed["keys"] if k["time"] == 6.0)["params"]["power"]
+    assert 2.0 <= power_at_6 < 11.0 and not app.ui()["edits"]
+    assert len([name for name in app.ui()["widgets"] if name.startswith("timeline.key.")]) == 3
+
+    # Home, then F: record a flight while W flies forward, F again keeps it as camera keys
+    app.key("Home")
+    app.wait(lambda: app.ui()["time"] == 0.0, 30, "Home to go to the start")
+    w, h = app.ui()["window"]
+    app.move_pointer(w * 0.8, h * 0.5)
+    app.key("f")
+    app.wait(lambda: app.ui()["recording"], 30, "F to start recording")
+    app.x.xdotool("keydown", "w")
+    try:
+        app.wait(lambda: app.ui()["time"] > 1.6, 60, "the recording to run 1.6 s")
+    finally:
+        app.x.xdotool("keyup", "w")
+    app.key("f")
+    flown = app.wait(lambda: (lambda ui: ui["scene"] if not ui["recording"] else None)(app.ui()), 30,
+                     "F to stop recording")
+    camera_keys = [k for k in flown["keys"] if "position" in k.get("camera", {})]
+    recorded = [k for k in camera_keys if k["time"] < 6.0]
+    assert len(recorded) >= 4, camera_keys  # every 0.5 s over the flight
+    start = np.array(recorded[0]["camera"]["position"])
+    end = np.array(recorded[-1]["camera"]["position"])
+    view = np.subtract(opened["camera"]["target"], opened["camera"]["position"])
+    assert np.dot(end - start, view) > 0.0, "the recorded camera did not fly forward"
+    assert next(k for k in flown["keys"] if k["time"] == 6.0)["params"]["power"] == power_at_6  # kept
+    assert flown["keys"][0]["params"]["power"] == opened["keys"][0]["params"]["power"]
+
+    # K plays and pauses; Ctrl+Z takes the flight back
+    app.key("k")
+    app.wait(lambda: app.ui()["playing"], 30, "K to play")
+    app.key("k")
+    app.wait(lambda: not app.ui()["playing"], 30, "K to pause")
+    app.key("ctrl+z")
+    assert app.steady_scene(flown, "undo to take the flight back") == keyed
+    assert app.close() == 0, app.text_output()

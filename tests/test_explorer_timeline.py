@@ -8,9 +8,9 @@ import pytest
 import fractalview
 from fractalview.animation import scene_at
 from fractalview.explorer.progressive import MOVING, Scheduler
-from fractalview.explorer.timeline import Timeline
+from fractalview.explorer.timeline import NEW_DURATION, Timeline
 from fractalview.explorer.undo import UndoStack
-from fractalview.scene import scene_from_dict
+from fractalview.scene import SceneError, scene_from_dict
 from conftest import ROOT
 
 MORPH = ROOT / "scenes" / "anim_power_morph.toml"
@@ -120,3 +120,101 @@ def test_undo_walks_key_edits(morph):
     assert undo.undo() == keyed
     assert undo.undo() == morph
     assert undo.redo() == keyed
+
+
+# --- edits at the current time ------------------------------------------------------------------------
+
+def test_a_driven_value_is_edited_at_this_time_only_and_dropped_when_the_time_moves(morph):
+    timeline = Timeline()
+    timeline.seek(morph, 3.0)
+    assert timeline.drives(morph, "params.power") and not timeline.drives(morph, "params.bailout")
+    assert timeline.drives(morph, "camera.target")  # the camera's view is keyed: all of it is driven
+    timeline.edit(morph, "params.power", 5.5)
+    assert timeline.scene_now(morph).params["power"] == 5.5
+    assert timeline.state(morph, "params.power") == "edited"
+    assert scene_at(morph, 3.0).params["power"] != 5.5  # the Scene itself is unchanged
+    timeline.seek(morph, 3.0)  # no move: kept
+    assert timeline.scene_now(morph).params["power"] == 5.5 and not timeline.dropped
+    timeline.seek(morph, 4.0)
+    assert timeline.dropped == ["params.power"] and not timeline.edits
+    assert timeline.scene_now(morph) == scene_at(morph, 4.0)
+
+
+def test_an_edit_that_does_not_fit_is_refused_and_changes_nothing(morph):
+    timeline = Timeline()
+    with pytest.raises(SceneError, match="power"):
+        timeline.edit(morph, "params.power", 1e9)
+    with pytest.raises(SceneError, match="quality.aa"):
+        timeline.edit(morph, "quality.aa", 4)
+    assert not timeline.edits
+
+
+def test_set_key_keeps_the_edit_and_keys_the_values_edited_in_the_scene(morph):
+    timeline = Timeline()
+    timeline.seek(morph, 3.0)
+    timeline.edit(morph, "params.power", 5.5)
+    edited = morph.edited("lighting", "sun_direction", (0.1, 0.2, 0.9))  # no track drives it
+    timeline.touch("lighting.sun_direction")
+    timeline.touch("quality.aa")  # a renderer setting: not keyable, left to the Scene
+    keyed = timeline.set_key(edited)
+    key = next(k for k in keyed.animation.keys if k.time == 3.0)
+    assert key.values["params.power"] == 5.5
+    assert key.values["lighting.sun_direction"] == (0.1, 0.2, 0.9)
+    assert "quality.aa" not in key.values
+    assert not timeline.edits and not timeline.touched
+    assert timeline.state(keyed, "params.power") == "key"
+    timeline.seek(keyed, 4.0)
+    assert timeline.state(keyed, "params.power") == "driven" and timeline.state(keyed, "params.bailout") is None
+    assert scene_at(keyed, 3.0).params["power"] == pytest.approx(5.5)
+
+
+def test_keying_a_flown_view_keeps_the_other_camera_keys_views(morph):
+    """morph keys only camera.position: a flown view also keys the target, and the other camera keys get
+    theirs as they showed it, so that their views do not move."""
+    timeline = Timeline()
+    timeline.seek(morph, 3.0)
+    timeline.edit(morph, "camera.position", (1.0, 2.5, 1.5))
+    timeline.edit(morph, "camera.target", (0.3, 0.0, 0.0))
+    keyed = timeline.set_key(morph)
+    assert all("camera.target" in k.values for k in keyed.animation.keys)
+    for t in (0.0, 6.0, 12.0):
+        before, after = scene_at(morph, t).camera, scene_at(keyed, t).camera
+        for name in ("position", "target", "up"):
+            assert after[name] == pytest.approx(before[name], abs=1e-6), (t, name)
+    now = scene_at(keyed, 3.0).camera
+    assert now["position"] == pytest.approx((1.0, 2.5, 1.5)) and now["target"] == pytest.approx((0.3, 0.0, 0.0))
+
+
+def test_a_still_scene_keyed_gets_an_animation_and_a_view_key():
+    still = fractalview.load_scene(ROOT / "scenes" / "mandelbulb.toml")
+    timeline = Timeline()
+    assert not timeline.drives(still, "camera.position")
+    keyed = timeline.set_key(still)
+    assert keyed.animation.duration == NEW_DURATION and len(keyed.animation.keys) == 1
+    assert set(keyed.animation.keys[0].values) == {"camera.position", "camera.target", "camera.up"}
+    later = scene_at(keyed, 5.0).camera  # one key: the view it holds, at every time
+    for name in ("position", "target"):
+        assert later[name] == pytest.approx(still.camera[name], abs=1e-9)
+
+
+def test_a_recorded_flight_becomes_camera_keys_and_the_timeline_grows_to_fit():
+    still = fractalview.load_scene(ROOT / "scenes" / "mandelbulb.toml")
+    timeline = Timeline()
+    scene = timeline.start_flight(still)
+    assert timeline.recording and timeline.playing and scene.animation.duration == NEW_DURATION
+    x, y, z = still.camera["position"]
+    step = 0.04
+    for i in range(1, 400):  # 16 s of flight at 25 frames a second, past the 10 s timeline
+        timeline.advance(scene, step)
+        timeline.edit(scene, "camera.position", (x, y - 0.05 * i * step, z))
+        timeline.edit(scene, "camera.target", (0.0, -0.05 * i * step, -0.1))
+        timeline.sample(scene)
+    assert timeline.time == pytest.approx(399 * step)
+    assert timeline.scene_now(scene).camera["position"][1] == pytest.approx(y - 0.05 * 399 * step)
+    timeline.play(scene, False)  # pause does not stop a recording
+    assert timeline.recording
+    flown, made = timeline.stop_flight(scene)
+    assert not timeline.recording and not timeline.playing and not timeline.edits
+    assert flown.animation.duration >= 399 * step and made >= 10
+    middle = scene_at(flown, 8.0).camera["position"]
+    assert middle == pytest.approx((x, y - 0.05 * 8.0, z), abs=1e-3)

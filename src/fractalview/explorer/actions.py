@@ -18,6 +18,7 @@ from ..scene_io import load_scene, save_scene
 from . import hot_reload, screenshots
 from .camera_controller import FLY, ORBIT
 from .edits import set_value
+from .timeline import animated
 from .input import FrameInput
 from .progressive import CONVERGED
 
@@ -33,7 +34,7 @@ class Actions:
             self._shortcut(press)
         for path in gathered.drops[:1]:  # a drop of several files opens the first
             self._apply(("open", path))
-        camera = self.scene.camera
+        camera = self.shown.camera  # the view as drawn: at this time, with this time's edits
         controller = self.controller
         if gathered.movement:
             camera = controller.move(camera, gathered.movement, dt, gathered.fast)
@@ -47,7 +48,7 @@ class Actions:
                 controller.change_speed(gathered.scroll)
             else:
                 camera = controller.zoom(camera, gathered.scroll)
-        if camera is not self.scene.camera and camera != dict(self.scene.camera):
+        if camera is not self.shown.camera and camera != dict(self.shown.camera):
             try:
                 self._set_camera(camera)
             except SceneError as exc:  # flown past the camera's declared range: stay where it was
@@ -63,7 +64,8 @@ class Actions:
         else:
             action = {glfw.KEY_P: ("screenshot", 1), glfw.KEY_F12: ("screenshot", 1), glfw.KEY_B: ("bookmark", ""),
                       glfw.KEY_R: ("reset_view",), glfw.KEY_F1: ("toggle_panel",),
-                      glfw.KEY_O: ("mode", ORBIT if self.controller.mode == FLY else FLY)}.get(key)
+                      glfw.KEY_O: ("mode", ORBIT if self.controller.mode == FLY else FLY),
+                      **self._timeline_keys(press.shift)}.get(key)
             if key in DIGITS:
                 marks = self.bookmarks.for_fractal(self.scene.label)
                 if DIGITS[key] <= len(marks):
@@ -73,13 +75,21 @@ class Actions:
         if action:
             self._apply(action)
 
+    def _timeline_keys(self, shift: bool) -> dict[int, tuple]:
+        timeline = self.timeline
+        return {glfw.KEY_K: ("timeline", "play", not timeline.playing),
+                glfw.KEY_I: ("timeline", "delete_key" if shift else "set_key"),
+                glfw.KEY_LEFT: ("timeline", "previous_key"), glfw.KEY_RIGHT: ("timeline", "next_key"),
+                glfw.KEY_HOME: ("timeline", "seek", 0.0),
+                glfw.KEY_F: ("timeline", "record", not timeline.recording)}
+
     # --- intents --------------------------------------------------------------------------------------
 
     def _apply(self, intent: tuple) -> None:
         kind, *args = intent
         try:
             if kind == "set":
-                self.scene = set_value(self.scene, *args)
+                self._set(*args)
             elif kind == "fractal":
                 self.scene = self.scene.with_fractal(args[0])
                 glfw.set_window_title(self.window, self._title())
@@ -91,14 +101,14 @@ class Actions:
             elif kind == "mode":
                 self.controller.mode = args[0]
                 if args[0] == ORBIT:
-                    self._set_camera(self.controller.pick_target(self.scene.camera))
+                    self._set_camera(self.controller.pick_target(self.shown.camera))
             elif kind == "speed":
                 self.controller.speed = args[0]
             elif kind == "speed_step":
                 if self.controller.mode == FLY:
                     self.controller.change_speed(args[0])
                 else:
-                    self._set_camera(self.controller.zoom(self.scene.camera, args[0]))
+                    self._set_camera(self.controller.zoom(self.shown.camera, args[0]))
             elif kind == "stop_at_surface":
                 self.controller.stop_at_surface = args[0]
             elif kind == "budget_ms":
@@ -108,16 +118,18 @@ class Actions:
             elif kind == "undo":
                 scene = self.undo.undo(live=self.scene)
                 self.scene = scene or self.scene
+                self.timeline.forget()
                 self.message = "undone" if scene else "nothing to undo"
             elif kind == "redo":
                 self.undo.push(self.scene)
                 scene = self.undo.redo()
                 self.scene = scene or self.scene
+                self.timeline.forget()
                 self.message = "redone" if scene else "nothing to redo"
             elif kind == "reset_view":
                 self._set_camera(self.home_camera)
             elif kind == "bookmark":
-                mark = self.bookmarks.add(args[0], self.scene.label, self.scene.camera)
+                mark = self.bookmarks.add(args[0], self.scene.label, self.shown.camera)
                 self.message = f"saved view {mark.name!r}"
             elif kind == "goto":
                 self._set_camera(args[0].camera)
@@ -161,9 +173,39 @@ class Actions:
         elif verb == "delete_key":
             self.scene = timeline.delete_key(scene)
             self.message = f"deleted the key at {timeline.time:g} s" if self.scene is not scene else "no key here"
+        elif verb == "animate":
+            self.scene = animated(scene)
+        elif verb == "record" and args[0] and not timeline.recording:
+            self.scene = timeline.start_flight(scene)
+            self.message = "recording a flight: fly, then F (or Stop) to keep it"
+        elif verb == "record" and not args[0] and timeline.recording:
+            self.scene, made = timeline.stop_flight(scene)
+            self.message = f"recorded the flight as {made} camera keys"
+        if timeline.dropped:
+            self.message = f"dropped the unkeyed edit of {', '.join(timeline.dropped)} (set a key to keep one)"
+            timeline.dropped = []
+
+    def _set(self, where: tuple[str, ...], key: str, value) -> None:
+        """A panel edit: of the Scene where no track drives the value, else of this time (timeline.py)."""
+        path = ".".join(where + (key,))
+        if self.timeline.drives(self.scene, path):
+            self.timeline.edit(self.scene, path, value)
+        else:
+            self.scene = set_value(self.scene, where, key, value)
+            self.timeline.touch(path)
 
     def _set_camera(self, camera) -> None:
-        self.scene = self.scene.with_camera(**{k: camera[k] for k in ("position", "target", "up", "fov")})
+        """A new view: what the camera's keys drive is an edit of this time, the rest of the Scene."""
+        shown = self.shown.camera
+        changed = {k: camera[k] for k in ("position", "target", "up", "fov") if _plain(camera[k]) != _plain(shown[k])}
+        driven = {k: v for k, v in changed.items() if self.timeline.drives(self.scene, f"camera.{k}")}
+        kept = {k: v for k, v in changed.items() if k not in driven}
+        if kept:
+            self.scene = self.scene.with_camera(**kept)
+            for k in kept:
+                self.timeline.touch(f"camera.{k}")
+        for k, v in driven.items():
+            self.timeline.edit(self.scene, f"camera.{k}", v)
 
     def _open(self, path: str) -> None:
         path = path.strip()
@@ -171,7 +213,8 @@ class Actions:
             raise SceneError("open: type the path of a .toml scene or a fractalview PNG first")
         scene = load_scene(user_path(path))  # a SceneError leaves the current scene in place
         self.scene, self.source = scene, path
-        self.timeline.playing, self.timeline.time = False, 0.0
+        self.timeline.forget()
+        self.timeline.flight, self.timeline.playing, self.timeline.time = None, False, 0.0
         self.home_camera = dict(scene.camera)
         self.undo.push(scene)
         self.panel.fields.save_path = save_path(scene, path)
@@ -182,7 +225,9 @@ class Actions:
         if not path.strip():
             raise OutputError("save: type a file name for the scene first")
         written = save_scene(self.scene, user_path(path), overwrite=overwrite)
-        self.load_problem, self.message = "", f"saved the scene to {written}"
+        unkeyed = f" (not the unkeyed edit of {', '.join(self.timeline.edits)}: set a key to keep it)" \
+            if self.timeline.edits else ""
+        self.load_problem, self.message = "", f"saved the scene to {written}{unkeyed}"
 
     def _screenshot(self, scale: int) -> None:
         if self.screenshot is not None:
@@ -226,6 +271,11 @@ def _object_edit(scene: Scene, verb: str, *args) -> Scene:
     if verb not in OBJECT_EDITS:
         raise SceneError(f"<edit>: {verb}: not an edit of the objects")
     return getattr(object_edits, verb)(scene, *args)
+
+
+def _plain(value):
+    """A camera value for comparing: a vector as a tuple of floats, whether a list or a tuple."""
+    return tuple(float(v) for v in value) if isinstance(value, (list, tuple)) else float(value)
 
 
 def user_path(text: str) -> Path:

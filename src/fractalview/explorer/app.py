@@ -178,6 +178,7 @@ class App(Actions):
             self._apply(intent)
         if playing:
             self.timeline.advance(self.scene, dt)
+            self.timeline.sample(self.scene)  # a flight being recorded takes the view it flew to
         changed_files = self.watcher.changed()
         if changed_files:
             self._reload(changed_files)
@@ -344,7 +345,8 @@ class App(Actions):
                 "scene": self.scene.to_dict(), "phase": self.scheduler.phase, "problems": self.problems(),
                 "typing": imgui.get_io().want_text_input, "message": self.message,
                 "fields": {"open": self.panel.fields.open_path, "save": self.panel.fields.save_path},
-                "time": self.timeline.time, "playing": self.timeline.playing}
+                "time": self.timeline.time, "playing": self.timeline.playing,
+                "recording": self.timeline.recording, "edits": list(self.timeline.edits)}
         tmp = path.with_name(path.name + ".tmp")
         tmp.write_text(json.dumps(data))
         os.replace(tmp, path)

@@ -19,10 +19,10 @@ DIM = imgui.ImVec4(0.7, 0.7, 0.7, 1.0)
 def draw(panel, app, intents: list[tuple]) -> None:
     """The "Objects" section (open for a scene of objects; closed, to start one, for a fractal): `panel`
     lends its widgets, its headers and its parameter widgets."""
-    flags = int(imgui.TreeNodeFlags_.default_open) if app.scene.objects else 0
+    flags = int(imgui.TreeNodeFlags_.default_open) if app.shown.objects else 0
     if not panel._header("Objects", "objects", flags):
         return
-    scene = app.scene
+    scene = app.shown
     if not scene.objects:
         imgui.text_colored(DIM, f"one fractal ({scene.fractal}); add an object to compose a scene")
     for index, obj in enumerate(scene.objects):

@@ -25,6 +25,9 @@ RED = imgui.ImVec4(1.0, 0.45, 0.4, 1.0)
 GREEN = imgui.ImVec4(0.55, 0.9, 0.55, 1.0)
 DIM = imgui.ImVec4(0.7, 0.7, 0.7, 1.0)
 SCALES = (1, 2, 3, 4)
+# a value's frame, as keyframe editors colour theirs: a key here, driven by a track, edited and not keyed
+TRACK_COLOURS = {"key": imgui.ImVec4(0.55, 0.5, 0.1, 0.9), "driven": imgui.ImVec4(0.2, 0.42, 0.2, 0.9),
+                 "edited": imgui.ImVec4(0.62, 0.33, 0.08, 0.9)}
 OPEN = int(imgui.TreeNodeFlags_.default_open)
 
 KEYS = """\
@@ -37,6 +40,10 @@ B: bookmark view      1-9: go to bookmark
 R: reset to the scene's view
 Ctrl+Z / Ctrl+Y (Ctrl+Shift+Z): undo / redo
 P or F12: screenshot  Ctrl+S: save scene
+K: play / pause       Home: to the start
+I / Shift+I: set / delete the key here
+Left / Right: previous / next key
+F: record a flight / stop (keeps it as keys)
 F1: hide / show panel   Ctrl+Q: quit"""
 
 
@@ -56,6 +63,7 @@ class Panel:
         self.widgets = Widgets()
         self.fields = PanelFields()
         self.visible = True
+        self._state = lambda path: None  # how a value is marked: timeline.Timeline.state
 
     @property
     def rects(self) -> dict[str, list[float]]:
@@ -71,19 +79,20 @@ class Panel:
         width = min(360, max(240, int(0.42 * app.window_size[0])))
         imgui.set_next_window_size(imgui.ImVec2(width, height - 16), imgui.Cond_.first_use_ever)
         imgui.set_next_window_bg_alpha(0.88)
+        self._state = lambda path: app.timeline.state(app.scene, path)
         expanded, _ = imgui.begin("fractalview")
         self.widgets.record_window("panel")
         if expanded:
             imgui.push_item_width(-imgui.get_window_width() * 0.38)
             self._status(app, intents)
             timeline_panel.draw(self, app, intents)
-            if app.scene.objects:
+            if app.shown.objects:
                 objects_panel.draw(self, app, intents)
             else:
                 self._fractal(app, intents)
                 self._hybrid(app, intents)
             self._effects(app, intents)
-            if not app.scene.objects:
+            if not app.shown.objects:
                 objects_panel.draw(self, app, intents)
             self._camera(app, intents)
             for name in SHADER_SECTIONS:
@@ -130,7 +139,7 @@ class Panel:
         if not self._header("Fractal", "fractal", OPEN):
             return
         fractals = catalog.fractals()
-        scene = app.scene
+        scene = app.shown
         opened = imgui.begin_combo("fractal", scene.fractal)
         self.widgets.record("fractal")
         if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
@@ -149,16 +158,16 @@ class Panel:
     def _hybrid(self, app, intents) -> None:
         """A scene with a [hybrid] table: the section's knobs, then each slot's range and, after slot 0
         (whose parameters are the fractal's, above), its formula's parameters."""
-        hybrid = app.scene.hybrid
+        hybrid = app.shown.hybrid
         if not hybrid or HYBRID not in catalog.sections():
             return
         unit = catalog.sections()[HYBRID]
-        if not self._header(f"Hybrid: {' + '.join(hybrid_build.structure(app.scene))}", "hybrid", OPEN):
+        if not self._header(f"Hybrid: {' + '.join(hybrid_build.structure(app.shown))}", "hybrid", OPEN):
             return
         if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
             imgui.set_tooltip(unit.help)
         self._params(unit.params, hybrid, (HYBRID,), intents)
-        for k, (formula, params, slot) in enumerate(hybrid_build.chain(app.scene)):
+        for k, (formula, params, slot) in enumerate(hybrid_build.chain(app.shown)):
             where = f"{HYBRID}.slots[{k}]"
             imgui.separator_text(f"slot {k}: {formula}" + (" (the fractal's parameters)" if k == 0 else ""))
             self._params(hybrid_build.slot_unit().params, slot, (where,), intents)
@@ -169,7 +178,7 @@ class Panel:
     def _effects(self, app, intents) -> None:
         if not self._header("Effects", "effects", OPEN):
             return
-        scene, effects = app.scene, catalog.effects()
+        scene, effects = app.shown, catalog.effects()
         for name, unit in effects.items():
             on = name in scene.effects
             blockers = [other for other in unit.attrs.get("excludes", "").split(",") if other in scene.effects]
@@ -214,7 +223,7 @@ class Panel:
         distance = app.camera_distance
         imgui.text_colored(DIM, f"distance to surface {distance:.4g}" if distance == distance else
                            "distance to surface: no reference DE")
-        self._params(CAMERA.params, app.scene.camera, ("camera",), intents)
+        self._params(CAMERA.params, app.shown.camera, ("camera",), intents)
         imgui.separator_text("Views")
         if self.widgets.button("Reset view (R)", "button.reset_view", "Back to the view the scene opened with"):
             intents.append(("reset_view",))
@@ -223,7 +232,7 @@ class Panel:
         if self.widgets.button("Save view (B)", "button.bookmark"):
             intents.append(("bookmark", self.fields.bookmark_name))
             self.fields.bookmark_name = ""
-        for i, mark in enumerate(app.bookmarks.for_fractal(app.scene.label)):
+        for i, mark in enumerate(app.bookmarks.for_fractal(app.shown.label)):
             if imgui.button(f"{i + 1}##go{i}"):
                 intents.append(("goto", mark))
             imgui.same_line()
@@ -239,7 +248,7 @@ class Panel:
         if self._header(name.capitalize(), name):
             if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
                 imgui.set_tooltip(unit.help)
-            self._params(section_params(name), getattr(app.scene, name), (name,), intents)
+            self._params(section_params(name), getattr(app.shown, name), (name,), intents)
 
     def _quality(self, app, intents) -> None:
         if not self._header("Quality", "quality"):
@@ -264,7 +273,7 @@ class Panel:
             imgui.set_tooltip("Jittered passes accumulated once the view is still (at least the scene's aa)")
         if changed:
             intents.append(("still_samples", samples))
-        self._params(section_params("quality"), app.scene.quality, ("quality",), intents)
+        self._params(section_params("quality"), app.shown.quality, ("quality",), intents)
 
     def _files(self, app, intents) -> None:
         if not self._header("Files and screenshots", "files"):
@@ -315,7 +324,14 @@ class Panel:
             if group:
                 imgui.separator_text(group)
             for param in members:
-                changed, value = self.widgets.param(param, values[param.key], ".".join(where + (param.key,)))
+                path = ".".join(where + (param.key,))
+                colour = TRACK_COLOURS.get(self._state(path))
+                if colour is not None:  # hovered and dragged too, so the mark stays while it is edited
+                    for part in (imgui.Col_.frame_bg, imgui.Col_.frame_bg_hovered, imgui.Col_.frame_bg_active):
+                        imgui.push_style_color(part, colour)
+                changed, value = self.widgets.param(param, values[param.key], path)
+                if colour is not None:
+                    imgui.pop_style_color(3)
                 if changed:
                     intents.append(("set", where, param.key, value))
 
