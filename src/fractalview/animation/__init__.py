@@ -6,6 +6,7 @@ A scene file animates with an [animation] table and [[keys]] tables:
     [animation]
     duration = 8.0                  # seconds, more than 0 (at most 3600)
     fps = 30                        # frames per second, more than 0, at most 240 (default 30)
+    shutter = 0.5                   # motion blur: the fraction of 1 / fps the shutter is open, 0 to 1 (default 0)
     interpolation = "smooth"        # every track's: "constant", "linear" or "smooth" (the default)
     ease = "none"                   # every track's: "none" (the default), "in", "out" or "in_out"
     camera_path = { constant_speed = true }     # the camera at one speed along its path (default false)
@@ -51,13 +52,23 @@ orientation interpolates the keys' view frames as quaternions (rotations.py), so
 a half orbit or over the top; target and up are given back from it, up as the keyed one carried by the
 view (an orbit about the world up keeps it). camera.fov is a track like any.
 
+Motion blur (shutter.py): the shutter is open for shutter / fps seconds centred on the frame's time, and
+a frame's quality.aa samples are spread over that interval, each drawn from the scene at its own time (sample
+0, which gives the depth and normals, at the frame's time itself). The blur costs nothing beyond the
+samples the antialiasing takes anyway, and with aa = 1 there is none. Before 0 and after the duration
+the keyed tracks hold, as scene_at does, so the first and last frames blur only on one side.
+
 The API: scene_at(scene, t); frame_times(scene), t = i / fps for the duration * fps frames;
-animation_of(scene) (or scene.animation): duration, fps, frame_count, keys, periodic ... or None for a still
-scene, for which scene_at gives the scene itself and frame_times [0.0].
+animation_of(scene) (or scene.animation): duration, fps, frame_count, shutter, keys, periodic ... or None
+for a still scene, for which scene_at gives the scene itself and frame_times [0.0];
+sample_times(animation, t, samples), each sample's time, and sample_scenes(scene, t, samples), sample k's
+scene, for Renderer.render(..., sample_scene=...).
 """
 
 from .evaluate import animation_of, frame_times, scene_at
 from .model import Animation, Key, Periodic
 from .parse import animation_from_data
+from .shutter import sample_scenes, sample_times
 
-__all__ = ["Animation", "Key", "Periodic", "animation_from_data", "animation_of", "frame_times", "scene_at"]
+__all__ = ["Animation", "Key", "Periodic", "animation_from_data", "animation_of", "frame_times", "sample_scenes",
+           "sample_times", "scene_at"]

@@ -67,6 +67,7 @@ class Animation:
     tracks: Mapping[str, Mapping[str, str]] = field(default_factory=dict)  # path -> its own settings
     periodic: tuple[Periodic, ...] = ()
     constant_speed: bool = False  # the camera's positions reparameterised by arc length
+    shutter: float = 0.0  # the fraction of a frame's 1 / fps the shutter is open: motion blur (shutter.py)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "keys", tuple(self.keys))
@@ -103,6 +104,8 @@ class Animation:
     def to_dict(self) -> dict[str, Any]:
         table: dict[str, Any] = {"duration": self.duration, "fps": self.fps,
                                  "interpolation": self.interpolation, "ease": self.ease}
+        if self.shutter:  # 0, no blur, is left out: files written before shutter existed read the same
+            table["shutter"] = self.shutter
         if self.constant_speed:
             table["camera_path"] = {"constant_speed": True}
         if self.tracks:

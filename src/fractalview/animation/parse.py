@@ -3,8 +3,8 @@
 Every problem is one line naming the file, the table (keys[i] for the i-th [[keys]], counting from 0) and
 the key or path: keys out of time order, closer than MIN_GAP or outside [0, duration], a path keyed twice
 at one time, an unknown path, a value that does not fit its parameter (the parameter's own check), a
-non-number on a track that is not constant, a timing of 0 or less, a camera key whose view has no
-direction.
+non-number on a track that is not constant, a timing of 0 or less, a shutter outside [0, 1], a camera
+key whose view has no direction.
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ from typing import Any, Mapping
 from ..declarations import Param, ValueProblem
 from ..messages import shown_name, shown_value
 from ..scene import Scene
-from ..tables import SceneError, no_unknown, table
+from ..tables import SceneError, check, no_unknown, table
 from .camera import VIEW, CameraPath, FrameProblem
 from .curves import EASES, INTERPOLATIONS
 from .model import SETTINGS, Animation, Key, Periodic
@@ -24,10 +24,11 @@ from .paths import PathProblem, Place, resolve
 MAX_DURATION = 3600.0  # seconds: at 240 fps, under a million frames
 TIMING = (Param("duration", "float", None, 0.0, MAX_DURATION, help="Length, seconds"),
           Param("fps", "float", 30.0, 0.0, 240.0, help="Frames per second"))
+SHUTTER = Param("shutter", "float", 0.0, 0.0, 1.0, help="Fraction of a frame's 1 / fps the shutter is open")
 SETTING_PARAMS = (Param("interpolation", "choice", "smooth", choices=INTERPOLATIONS),
                   Param("ease", "choice", "none", choices=EASES))
 CAMERA_PATH = (Param("constant_speed", "bool", False, help="The camera's speed along its path is constant"),)
-ANIMATION_KEYS = ("duration", "fps") + SETTINGS + ("camera_path", "tracks", "periodic")
+ANIMATION_KEYS = ("duration", "fps", "shutter") + SETTINGS + ("camera_path", "tracks", "periodic")
 PERIODIC_KEYS = ("path", "shape", "period", "min", "max", "phase")
 SHAPE = Param("shape", "choice", "sine", choices=("sine", "triangle"))
 PERIOD = Param("period", "float", None, 0.0, 1e6)
@@ -51,12 +52,13 @@ def animation_from_data(data: Mapping[str, Any], scene: Scene, source: str) -> A
     for name, unit in (("duration", "seconds"), ("fps", "frames per second")):
         if timing[name] == 0.0:
             raise SceneError(f"{source}: [animation] {name}: must be more than 0 {unit}")
+    shutter = check(SHUTTER, given["shutter"], source, "animation", "shutter") if "shutter" in given else 0.0
     defaults = table({"animation": {k: given[k] for k in SETTINGS if k in given}}, "animation", SETTING_PARAMS, source)
     camera_path = table({"animation.camera_path": given.get("camera_path", {})}, "animation.camera_path",
                         CAMERA_PATH, source)
     keys = _keys(data.get("keys", []), scene, timing["duration"], source)
     animation = Animation(timing["duration"], timing["fps"], keys, defaults["interpolation"], defaults["ease"],
-                          _tracks(given.get("tracks", {}), scene, source), (), camera_path["constant_speed"])
+                          _tracks(given.get("tracks", {}), scene, source), (), camera_path["constant_speed"], shutter)
     _check_constant(animation, scene, source)
     periodic = _periodic(given.get("periodic", []), scene, animation, source)
     animation = replace(animation, periodic=periodic)
