@@ -14,7 +14,7 @@ from .context import get_context
 from .camera_frame import view_frame
 from .frame import Frame
 from .scene import Scene
-from .shader_build import ShaderError, explain_compile_error, fragment_source, vertex_source
+from .shader_build import ShaderError, explain_compile_error, fragment_source, structure_key, vertex_source
 
 OUTPUTS = 4  # colour, aux, normal, stage evaluations: the outputs of core/main.glsl
 DEFAULT_TILE = 256  # pixels per tile side: about 30 ms per draw on llvmpipe
@@ -93,10 +93,15 @@ class Renderer:
         vao.render(moderngl.TRIANGLES, vertices=3)
 
     def render(self, scene: Scene, width: int, height: int, tile: int = DEFAULT_TILE,
-               progress: ProgressCallback | None = None) -> Frame:
+               progress: ProgressCallback | None = None,
+               sample_scene: Callable[[int], Scene] | None = None) -> Frame:
+        """scene.quality["aa"] jittered samples per pixel, averaged. sample_scene(k), when given, is the
+        scene sample k draws (motion blur: animation.sample_scenes); each must compile to scene's program,
+        as the scenes of one animation do (keys drive uniforms only)."""
         if width < 1 or height < 1:
             raise ValueError(f"image size must be at least 1x1, got {width}x{height}")
         samples = scene.quality["aa"]
+        scenes = self._sample_scenes(scene, samples, sample_scene)
         colour = np.zeros((height, width, 3), np.float32)
         aux = np.zeros((height, width, 4), np.float32)
         normal = np.zeros((height, width, 3), np.float32)
@@ -105,7 +110,7 @@ class Renderer:
         target = self.target(min(tile, width), min(tile, height))
         for done, (x, y, w, h) in enumerate(tiles, start=1):
             for sample in range(samples):
-                self.draw(scene, width, height, (x, y, w, h), target, _jitter(sample))
+                self.draw(scenes[sample], width, height, (x, y, w, h), target, _jitter(sample))
                 outputs = [_read(target, i, w, h) for i in range(OUTPUTS)]
                 colour[y:y + h, x:x + w] += outputs[0][..., :3]
                 if sample == 0:  # AOVs come from the pixel centre's ray
@@ -124,6 +129,18 @@ class Renderer:
                      iterations=aux[..., 3].astype(np.int32), normal=normal,
                      stage_evals=stages.astype(np.int32))
 
+    def _sample_scenes(self, scene: Scene, samples: int,
+                       sample_scene: Callable[[int], Scene] | None) -> list[Scene]:
+        """The scene of each sample, each checked once (not per tile) to be drawn by scene's program."""
+        if sample_scene is None:
+            return [scene] * samples
+        key = structure_key(scene)  # what picks the program
+        scenes = [sample_scene(k) for k in range(samples)]
+        for k, other in enumerate(scenes):
+            if structure_key(other) != key:
+                raise ValueError(f"sample_scene({k}) needs another shader program than the scene's (another "
+                                 "fractal, effect or option): the samples of one render differ in uniforms only")
+        return scenes
 
     def _probe_target(self, width: int, height: int) -> moderngl.Framebuffer:
         # Kept, not released: releasing the bound framebuffer leaves GL_INVALID_OPERATION behind on Mesa.
