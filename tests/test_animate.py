@@ -257,11 +257,11 @@ def test_a_failure_while_encoding_leaves_no_file(tmp_path, scene_file, renderer,
     job = animate.plan(fractalview.load_scene(scene_file), out, (W, H))
     real, calls = animate._render, []
 
-    def failing(job, scene):
+    def failing(job, scene, *samples):
         calls.append(scene)
         if len(calls) == 3:
             raise RuntimeError("the GPU went away")
-        return real(job, scene)
+        return real(job, scene, *samples)
 
     monkeypatch.setattr(animate, "_render", failing)
     with pytest.raises(RuntimeError, match="GPU went away"):

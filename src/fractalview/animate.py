@@ -9,6 +9,14 @@ its time embedded (so `fractalview render FRAME.png` renders that frame again). 
 so an interrupted sequence resumes: a frame already there that holds this scene at that time (and this
 size) is kept, not rendered again; one holding anything else is an error unless overwrite is given.
 
+Motion blur ([animation] shutter, or --shutter): a frame's quality.aa samples are drawn at times spread
+over its open shutter (animation.shutter), so the frame is no longer a function of the one scene a PNG
+embeds, the scene at the frame's time (the shutter's centre: `fractalview render FRAME.png` renders that
+frame unblurred). A blurred frame's PNG carries a second text chunk, BLUR_KEY: the shutter, the fps, the
+sample count and a digest of every sample's scene. Resuming keeps a frame only if that chunk is what this
+run would write (none when it renders without blur), so a frame of another shutter, frame rate or motion
+around the frame's time is refused or, with overwrite, rendered again.
+
 plan() checks everything the user gave before any frame is rendered; run() renders and writes.
 """
 
@@ -16,6 +24,8 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
+import functools
+import hashlib
 import math
 import os
 import re
@@ -31,6 +41,7 @@ from .messages import shown_source
 from .scene import Scene, SceneError
 
 VIDEO_SUFFIX = ".mp4"
+BLUR_KEY = "fractalview-motion-blur"  # the PNG text chunk of a blurred frame: what else it was rendered from
 X264_OPTIONS = {"crf": "18", "preset": "medium"}  # crf 18: about visually lossless (x264's guide)
 ProgressCallback = Callable[[int, int], None]
 FrameCallback = Callable[[int, float, float], None]  # frame index, seconds for all of it, of which the render
@@ -58,9 +69,23 @@ class Job:
         """The plain scene of frame `index`: the animation at its time, with the quality preset over it.
         This is what is rendered and what a PNG frame embeds."""
         from .animation import scene_at
+
+        return self._with_quality(scene_at(self.scene, self.times[index]))
+
+    def frame_samples(self, index: int, frame: Scene) -> Callable[[int], Scene] | None:
+        """Motion blur: the scene of each of frame `index`'s samples, at its time while the shutter is
+        open, the quality preset over it; None when the shutter is 0 (every sample draws the frame).
+        frame: frame_scene(index), which is sample 0's (at the frame's time itself)."""
+        from .animation import sample_scenes
+
+        if not self.scene.animation.shutter:
+            return None
+        at = sample_scenes(self.scene, self.times[index], frame.quality["aa"])
+        return functools.cache(lambda k: frame if k == 0 else self._with_quality(at(k)))
+
+    def _with_quality(self, scene: Scene) -> Scene:
         from .presets import with_preset
 
-        scene = scene_at(self.scene, self.times[index])
         return with_preset(scene, self.quality) if self.quality else scene
 
     def frame_path(self, index: int) -> Path:
@@ -87,6 +112,10 @@ def _with_fps(scene: Scene, fps: float) -> Scene:
     return dataclasses.replace(scene, animation=dataclasses.replace(scene.animation, fps=fps))
 
 
+def _with_shutter(scene: Scene, shutter: float) -> Scene:
+    return dataclasses.replace(scene, animation=dataclasses.replace(scene.animation, shutter=shutter))
+
+
 def _frame_times(scene: Scene) -> tuple[float, ...]:
     from .animation import frame_times
 
@@ -105,6 +134,18 @@ def parse_fps(text: str) -> float:
         raise SceneError(f"--fps: expected a number of frames per second above 0 and at most {_max_fps():g}, "
                          f"got {text!r}")
     return fps
+
+
+def parse_shutter(text: str) -> float:
+    """--shutter: the fraction of a frame's interval the shutter is open, 0 (no blur) to 1."""
+    try:
+        shutter = float(text)
+    except ValueError:
+        shutter = math.nan
+    if not 0.0 <= shutter <= 1.0:
+        raise SceneError(f"--shutter: expected the fraction of a frame's interval the shutter is open, from 0 "
+                         f"(no motion blur) to 1, got {text!r}")
+    return shutter
 
 
 def parse_frames(text: str) -> tuple[int | None, int | None]:
@@ -132,14 +173,17 @@ def output_kind(output: str | os.PathLike) -> bool:
 
 def plan(scene: Scene, output: str | os.PathLike, size: tuple[int, int], fps: float | None = None,
          frames: tuple[int | None, int | None] = (None, None), quality: str | None = None,
-         overwrite: bool = False, source: str = "<scene>") -> Job:
-    """Check everything (scene, fps, frame range, size, output) before any frame is rendered."""
+         overwrite: bool = False, source: str = "<scene>", shutter: float | None = None) -> Job:
+    """Check everything (scene, fps, frame range, size, output) before any frame is rendered; fps and
+    shutter, when given, replace the scene's."""
     video = output_kind(output)
     if scene.animation is None:
         raise SceneError(f"{shown_source(source)}: [animation]: this scene does not move (no [animation] table "
                          "with duration and fps); render a still with `fractalview render`")
     if fps is not None:
         scene = _with_fps(scene, fps)
+    if shutter is not None:
+        scene = _with_shutter(scene, shutter)
     fps = scene.animation.fps
     times = _frame_times(scene)
     count = len(times)
@@ -209,11 +253,23 @@ def run(job: Job, progress: ProgressCallback | None = None, on_frame: FrameCallb
     return _write_frames(job, progress, on_frame)
 
 
-def _render(job: Job, scene: Scene):
-    """The frame's colour, float sRGB H x W x 3."""
+def _render(job: Job, scene: Scene, sample_scene: Callable[[int], Scene] | None = None):
+    """The frame's colour, float sRGB H x W x 3; sample_scene: each sample's scene (motion blur)."""
     from . import render
 
-    return render(scene, job.width, job.height).color
+    return render(scene, job.width, job.height, sample_scene=sample_scene).color
+
+
+def _blur_record(job: Job, scene: Scene, sample_scene: Callable[[int], Scene] | None) -> str | None:
+    """What a blurred frame's PNG records beside its scene (BLUR_KEY); None for a frame without blur."""
+    from .scene_io import scene_to_toml
+
+    if sample_scene is None:
+        return None
+    samples = scene.quality["aa"]
+    digest = hashlib.sha256("\0".join(scene_to_toml(sample_scene(k)) for k in range(samples)).encode())
+    return (f"shutter = {job.scene.animation.shutter!r}\nfps = {job.fps!r}\nsamples = {samples}\n"
+            f"sample_scenes_sha256 = \"{digest.hexdigest()}\"\n")
 
 
 def _write_frames(job: Job, progress: ProgressCallback | None, on_frame: FrameCallback | None) -> Result:
@@ -223,22 +279,24 @@ def _write_frames(job: Job, progress: ProgressCallback | None, on_frame: FrameCa
     todo = []
     for index in job.indices:  # every frame already there is checked before anything is rendered
         scene = job.frame_scene(index)
+        sample_scene = job.frame_samples(index, scene)
         path = job.frame_path(index)
         if os.path.lexists(path):
-            problem = _other_frame(path, scene, job)
+            problem = _other_frame(path, scene, _blur_record(job, scene, sample_scene), job)
             if problem is None:
                 result.kept += 1
                 continue
             if not job.overwrite:
                 raise OutputError(f"{shown_source(path)}: {problem}, not frame {index} of this scene "
-                                  f"(t = {job.times[index]:g} s, {job.width}x{job.height}); pass --overwrite "
-                                  "to replace it")
-        todo.append((index, scene, path))
-    for done, (index, scene, path) in enumerate(todo, start=1):
+                                  f"(t = {job.times[index]:g} s, {job.width}x{job.height}{_shutter(job)}); "
+                                  "pass --overwrite to replace it")
+        todo.append((index, scene, sample_scene, path))
+    for done, (index, scene, sample_scene, path) in enumerate(todo, start=1):
         start = time.perf_counter()
-        colour = _render(job, scene)
+        colour = _render(job, scene, sample_scene)
         rendered = time.perf_counter()
-        save_png(path, colour, scene, overwrite=job.overwrite)
+        record = _blur_record(job, scene, sample_scene)
+        save_png(path, colour, scene, overwrite=job.overwrite, texts={BLUR_KEY: record} if record else None)
         result.rendered += 1
         if on_frame:
             on_frame(index, time.perf_counter() - start, rendered - start)
@@ -247,10 +305,16 @@ def _write_frames(job: Job, progress: ProgressCallback | None, on_frame: FrameCa
     return result
 
 
-def _other_frame(path: Path, scene: Scene, job: Job) -> str | None:
-    """None if the PNG at path is this frame (its embedded scene, its size), else what it is instead."""
+def _shutter(job: Job) -> str:
+    return f", shutter {job.scene.animation.shutter:g}" if job.scene.animation.shutter else ""
+
+
+def _other_frame(path: Path, scene: Scene, record: str | None, job: Job) -> str | None:
+    """None if the PNG at path is this frame (its embedded scene, its blur record, its size), else what
+    it is instead."""
     from PIL import Image
 
+    from . import png_text
     from .scene_io import load_scene, scene_to_toml
 
     try:
@@ -260,6 +324,16 @@ def _other_frame(path: Path, scene: Scene, job: Job) -> str | None:
     if scene_to_toml(embedded) != scene_to_toml(scene):
         return "holds another scene"
     try:
+        recorded = _recorded_blur(path)
+    except (OSError, png_text.PngTextError):
+        return "is not a readable PNG"
+    if recorded != record:
+        if recorded is None:
+            return "was rendered without motion blur"
+        if record is None:
+            return "was rendered with motion blur"
+        return "was rendered with another motion blur (shutter, fps, samples or motion)"
+    try:
         with Image.open(path) as image:  # reads the header only
             size = image.size
     except OSError:
@@ -267,6 +341,15 @@ def _other_frame(path: Path, scene: Scene, job: Job) -> str | None:
     if size != (job.width, job.height):
         return f"is {size[0]}x{size[1]}"
     return None
+
+
+def _recorded_blur(path: Path) -> str | None:
+    """The BLUR_KEY text of a PNG, or None."""
+    from . import png_text
+
+    with open(path, "rb") as handle:
+        handle.seek(len(png_text.SIGNATURE))
+        return png_text.find_text(handle, BLUR_KEY, os.fstat(handle.fileno()).st_size)
 
 
 def _write_video(job: Job, progress: ProgressCallback | None, on_frame: FrameCallback | None) -> Result:
@@ -286,8 +369,9 @@ def _write_video(job: Job, progress: ProgressCallback | None, on_frame: FrameCal
             for done, index in enumerate(job.indices, start=1):
                 start = time.perf_counter()
                 scene = job.frame_scene(index)
+                sample_scene = job.frame_samples(index, scene)
                 rendering = time.perf_counter()
-                colour = _render(job, scene)
+                colour = _render(job, scene, sample_scene)
                 rendered = time.perf_counter()
                 colour = to_8bit(colour)
                 frame = av.VideoFrame.from_ndarray(colour, format="rgb24")

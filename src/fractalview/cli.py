@@ -218,6 +218,9 @@ def _animate(argv: list[str]) -> int:
     parser.add_argument("--quality", metavar="PRESET", help="apply a quality preset to every frame: draft, preview "
                         "or final")
     parser.add_argument("--frames", metavar="A:B", help="only frames A <= i < B, counting from 0 (A: and :B too)")
+    parser.add_argument("--shutter", metavar="S", help="motion blur: the fraction of each frame's interval the "
+                        "shutter is open, 0 to 1, its quality.aa samples spread over it (default: the scene's "
+                        "[animation] shutter, 0)")
     parser.add_argument("--overwrite", action="store_true", help="replace OUT.mp4, or frames in OUT_DIR that hold "
                         "something else")
     args = parser.parse_args(argv)
@@ -227,12 +230,19 @@ def _animate(argv: list[str]) -> int:
 
     fps = animate.parse_fps(args.fps) if args.fps is not None else None
     frames = animate.parse_frames(args.frames) if args.frames is not None else (None, None)
+    shutter = animate.parse_shutter(args.shutter) if args.shutter is not None else None
     job = animate.plan(load_scene(args.scene), args.output, args.size, fps, frames, args.quality, args.overwrite,
-                       source=args.scene)
+                       source=args.scene, shutter=shutter)
     count = len(job.indices)
+    blur, samples = job.scene.animation.shutter, job.frame_scene(job.first).quality["aa"]
+    if blur and samples == 1:
+        print(f"fractalview: note: shutter {blur:g} blurs nothing with one sample a frame (quality.aa = 1): "
+              "the samples are what is spread over the shutter's interval", file=sys.stderr)
     with _progress_bar(f"animating {job.width}x{job.height}", unit="frame") as progress:
         result = animate.run(job, progress)
     what = f"{job.width}x{job.height}, {job.fps:g} fps, frames {job.first}:{job.stop}, {job.scene.label}"
+    if blur:
+        what += f", shutter {blur:g} over {samples} samples a frame"
     if job.video:
         print(f"wrote {job.output} ({count} frames, {what}, H.264)")
     else:

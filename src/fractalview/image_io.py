@@ -5,6 +5,7 @@ from __future__ import annotations
 import io
 import os
 from pathlib import Path
+from typing import Mapping
 
 import numpy as np
 from PIL import Image, PngImagePlugin
@@ -18,15 +19,18 @@ def to_8bit(colour: np.ndarray) -> np.ndarray:
     return (np.clip(np.nan_to_num(colour), 0.0, 1.0) * 255.0 + 0.5).astype(np.uint8)
 
 
-def png_bytes(colour: np.ndarray, scene: Scene | None = None) -> bytes:
+def png_bytes(colour: np.ndarray, scene: Scene | None = None, texts: Mapping[str, str] | None = None) -> bytes:
+    """texts: more text chunks by keyword (animate's motion blur record)."""
     info = PngImagePlugin.PngInfo()
     if scene is not None:
         info.add_itxt(PNG_SCENE_KEY, scene_to_toml(scene))
+    for keyword, text in (texts or {}).items():
+        info.add_itxt(keyword, text)
     buffer = io.BytesIO()
     Image.fromarray(to_8bit(colour), "RGB").save(buffer, format="PNG", pnginfo=info)
     return buffer.getvalue()
 
 
 def save_png(path: str | os.PathLike, colour: np.ndarray, scene: Scene | None = None,
-             overwrite: bool = False) -> Path:
-    return write_atomically(path, png_bytes(colour, scene), overwrite)
+             overwrite: bool = False, texts: Mapping[str, str] | None = None) -> Path:
+    return write_atomically(path, png_bytes(colour, scene, texts), overwrite)
