@@ -8,6 +8,7 @@ import pytest
 import fractalview
 from fractalview.animation import scene_at
 from fractalview.explorer.progressive import MOVING, Scheduler
+from fractalview.animation.shutter import offset
 from fractalview.explorer.timeline import NEW_DURATION, Timeline
 from fractalview.explorer.undo import UndoStack
 from fractalview.scene import SceneError, scene_from_dict
@@ -218,3 +219,22 @@ def test_a_recorded_flight_becomes_camera_keys_and_the_timeline_grows_to_fit():
     assert flown.animation.duration >= 399 * step and made >= 10
     middle = scene_at(flown, 8.0).camera["position"]
     assert middle == pytest.approx((x, y - 0.05 * 8.0, z), abs=1e-3)
+
+
+def test_a_still_view_accumulates_its_samples_over_the_shutter(morph):
+    data = morph.to_dict()
+    data["animation"]["shutter"] = 1.0
+    blurred = scene_from_dict(data, "<shutter>")
+    timeline = Timeline()
+    timeline.seek(blurred, 3.0)
+    assert timeline.sample_scene(blurred, 0) is timeline.scene_now(blurred)  # sample 0: the frame's time
+    powers = [timeline.sample_scene(blurred, k).params["power"] for k in range(8)]
+    at = [scene_at(blurred, 3.0 + offset(k) / blurred.animation.fps).params["power"] for k in range(8)]
+    assert powers == pytest.approx(at) and len(set(powers)) == 8
+    timeline.edit(blurred, "params.power", 4.0)  # held at this time: in every sample
+    assert {timeline.sample_scene(blurred, k).params["power"] for k in range(8)} == {4.0}
+    frozen = timeline.sampler(blurred)
+    timeline.seek(blurred, 9.0)  # a screenshot's sampler keeps the time it was taken at
+    assert frozen(3).params["power"] == 4.0
+    still = Timeline()
+    assert still.sample_scene(morph, 5) is still.scene_now(morph)  # no shutter: every sample is the frame

@@ -240,7 +240,8 @@ class Actions:
         if converged and not self.programs.error:
             self._write_screenshot(self.view.read_accumulation(), screenshots.shot_scene(self.shown, samples))
         else:
-            self.screenshot = screenshots.ScreenshotJob(self.shown, size, samples, self.scheduler.tile_side())
+            self.screenshot = screenshots.ScreenshotJob(self.shown, size, samples, self.scheduler.tile_side(),
+                                                        self.timeline.sampler(self.scene))
             self.message = f"rendering a {size[0]}x{size[1]} screenshot..."
 
     def _write_screenshot(self, colour, scene: Scene) -> None:

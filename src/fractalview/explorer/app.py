@@ -227,7 +227,8 @@ class App(Actions):
                 spent += self._screenshot_steps(spent)
             while (job := self.scheduler.next_job(spent)) is not None:
                 t = time.perf_counter()
-                self.view.run(job, pair, preview if job.kind == "preview" else scene)
+                self.view.run(job, pair, preview if job.kind == "preview" else
+                              self.timeline.sample_scene(self.scene, job.sample))  # blurred over a shutter
                 self.ctx.finish()
                 took = time.perf_counter() - t
                 self.scheduler.finished(job, took)

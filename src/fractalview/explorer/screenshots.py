@@ -57,11 +57,14 @@ def write(folder: Path, colour: np.ndarray, scene: Scene, now: float | None = No
 class ScreenshotJob:
     """Render `scene` at `size` with `samples` jittered passes, a tile per step."""
 
-    def __init__(self, scene: Scene, size: tuple[int, int], samples: int, tile: int = TILE):
+    def __init__(self, scene: Scene, size: tuple[int, int], samples: int, tile: int = TILE,
+                 sample_scene: Callable[[int], Scene] | None = None):
+        """sample_scene(k), when given, is the scene pass k draws (motion blur: Timeline.sample_scene)."""
         w, h = size
         if not (1 <= w <= MAX_SIDE and 1 <= h <= MAX_SIDE):
             raise OutputError(f"screenshot size {w}x{h}: must be between 1x1 and {MAX_SIDE}x{MAX_SIDE}")
         self.scene, self.size, self.samples = shot_scene(scene, samples), (w, h), samples
+        self._sample_scene = sample_scene
         self._colour = np.zeros((h, w, 3), np.float32)
         self._steps = [(s, region) for s in range(samples) for region in plan_tiles(size, tile)]
         self._total = len(self._steps)
@@ -76,7 +79,8 @@ class ScreenshotJob:
 
     def step(self, draw_tile: DrawTile) -> None:
         sample, (x, y, w, h) = self._steps.pop(0)
-        self._colour[y:y + h, x:x + w] += draw_tile(self.scene, self.size, (x, y, w, h), jitter(sample))
+        scene = self.scene if self._sample_scene is None or sample == 0 else self._sample_scene(sample)
+        self._colour[y:y + h, x:x + w] += draw_tile(scene, self.size, (x, y, w, h), jitter(sample))
 
     def pixels_next(self) -> int:
         return self._steps[0][1][2] * self._steps[0][1][3] if self._steps else 0

@@ -17,6 +17,9 @@ Flight recording: while it records, time runs on (past the end, which grows to f
 is an edit that the explorer's controls fly, and each frame samples it; at the end the flight becomes the
 camera keys of the recorded interval, smoothed (animation/flight.py).
 
+Motion blur ([animation] shutter): the samples a still view accumulates are drawn at times spread over
+the shutter's interval (sample_scene), so the view converges to the blurred frame at no extra cost.
+
 Key edits, like all edits of the Scene, come back as a new Scene built through scene_from_dict, so the
 file's validation and the undo stack see them like any edit.
 """
@@ -24,13 +27,14 @@ file's validation and the undo stack see them like any edit.
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import Any, Callable
 
 from ..animation import scene_at
 from ..animation.camera import VIEW
 from ..animation.flight import Sample, with_flight
 from ..animation.parse import MAX_DURATION
 from ..animation.paths import PathProblem, Place, resolve, write
+from ..animation.shutter import offset
 from ..scene import Scene, SceneError, object_entry, scene_from_dict
 
 KEY_EPS = 1e-3  # seconds: a key this close to the current time is "the key at the current time"
@@ -48,6 +52,7 @@ class Timeline:
         self.dropped: list[str] = []  # the edits the last move of time let go, for the app to say
         self.flight: list[Sample] | None = None  # the samples of the flight being recorded
         self._shown: tuple[Scene, float, tuple, Scene] | None = None
+        self._sampler: tuple[tuple | None, Callable[[int], Scene] | None] = (None, None)
 
     # --- the clock --------------------------------------------------------------------------------------
 
@@ -101,6 +106,29 @@ class Timeline:
         if shown is None or shown[0] is not scene or shown[1] != self.time or shown[2] != edits:
             shown = self._shown = (scene, self.time, edits, _posed(scene, self.time, self.edits))
         return shown[3]
+
+    def sample_scene(self, scene: Scene, sample: int) -> Scene:
+        """The scene accumulated sample `sample` draws: with a shutter, the scene at its time in the
+        shutter's interval around the current time (animation/shutter.py), so a still view converges to
+        the motion-blurred frame; sample 0, previews, and a scene without a shutter: scene_now."""
+        key = (scene, self.time, tuple(self.edits.items()))
+        if self._sampler[0] != key:
+            self._sampler = (key, self.sampler(scene))
+        return self._sampler[1](sample)
+
+    def sampler(self, scene: Scene) -> Callable[[int], Scene]:
+        """sample_scene for the current time and edits, kept as they are now (for a screenshot that
+        takes several frames while the time may move on)."""
+        animation, shown, t, edits = scene.animation, self.scene_now(scene), self.time, dict(self.edits)
+        if animation is None or animation.shutter == 0.0:
+            return lambda sample: shown
+        cache: dict[int, Scene] = {0: shown}
+
+        def sample_scene(sample: int) -> Scene:
+            if sample not in cache:
+                cache[sample] = _posed(scene, t + animation.shutter / animation.fps * offset(sample), edits)
+            return cache[sample]
+        return sample_scene
 
     # --- edits ------------------------------------------------------------------------------------------
 
