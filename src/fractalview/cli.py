@@ -302,7 +302,8 @@ def _bench(argv: list[str]) -> int:
                              "object costs; effects: each effect alone against the bare scene; accuracy: every quality knob "
                              "swept against a converged reference; zoom: float against double in a deep zoom; "
                              "mesh: the ray-marched Menger sponge against a triangle mesh of it; animation: "
-                             "frames per second of animate into a video, per animated scene and quality preset")
+                             "frames per second of animate into a video, per animated scene and quality preset, and "
+                             "what motion blur costs")
     parser.add_argument("--fractal", action="append", help="only this fractal (repeatable)")
     parser.add_argument("--size", type=_size, default=None, metavar="WxH",
                         help="default 1280x720 (scenes), 640x360 (effects, mesh, animation), 320x180 (accuracy)")

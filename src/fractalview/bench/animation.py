@@ -3,7 +3,8 @@ shipped animated scene (scenes/anim_*.toml) and each quality preset. Writes docs
 
 Each frame is timed with perf_counter around the whole of it, as animate does it: the scene at its time, the
 render, the read-back, the conversion to yuv420p and the encoding. The first frame of a run also compiles
-its program (when the preset changes the shader), so it is given apart; fps is over all the frames."""
+its program (when the preset changes the shader), so it is given apart; fps is over all the frames.
+Then motion_blur.py adds what motion blur costs, in a section of its own."""
 
 from __future__ import annotations
 
@@ -19,6 +20,7 @@ from ..paths import scenes_dir
 from ..presets import presets
 from ..scene import SceneError
 from ..scene_io import load_scene
+from . import motion_blur
 from .csv_table import write_csv
 from .timing import machine_description
 
@@ -121,4 +123,5 @@ def run(folder: Path, width: int, height: int, frames: int = FRAMES, rounds: int
               f"Rerun: `fractalview bench animation` (`--size WxH`, `--runs N` rounds).")
     write(rows, folder, header)
     print(f"wrote {folder / 'animation.md'} and {folder / 'animation.csv'}")
+    motion_blur.run(folder, width, height, min(frames, motion_blur.FRAMES))  # a section of animation.md, its own runs
     return 0
