@@ -42,8 +42,9 @@ def sample_times(animation: Animation | None, t: float, samples: int) -> list[fl
 
 
 def sample_scenes(scene: Scene, t: float, samples: int) -> Callable[[int], Scene]:
-    """sample_scene(k): the plain scene of sample k, scene_at its time, each time evaluated once. For
-    Renderer.render(..., sample_scene=...); samples is the count the times are spread for (quality.aa)."""
+    """sample_scene(k) for k < samples (the render's quality.aa): the plain scene of sample k, scene_at
+    its time, each time evaluated once. For Renderer.render(..., sample_scene=...). The times do not
+    depend on the count (offset(k) alone), so a view that goes on adding samples may call offset itself."""
     times = sample_times(scene.animation, t, samples)
     cache: dict[float, Scene] = {}
 
