@@ -34,7 +34,7 @@ import time
 from dataclasses import dataclass
 from fractions import Fraction
 from pathlib import Path
-from typing import Callable
+from typing import Callable, Iterator
 
 from .files import OutputError, temporary_beside
 from .messages import shown_source
@@ -97,6 +97,7 @@ class Job:
 class Result:
     rendered: int = 0
     kept: int = 0  # PNG frames already there, as they would be rendered
+    failed: list = dataclasses.field(default_factory=list)  # farm.stream.Failed: frames that failed every try
 
 
 # --- the animation package, as this job uses it ------------------------------------------------------
@@ -246,15 +247,54 @@ def _check_writable(folder: Path, output: Path) -> None:
 
 # --- rendering ---------------------------------------------------------------------------------------
 
-def run(job: Job, progress: ProgressCallback | None = None, on_frame: FrameCallback | None = None) -> Result:
-    """Render job's frames and write them; progress(done, total) after each frame rendered."""
+def run(job: Job, progress: ProgressCallback | None = None, on_frame: FrameCallback | None = None,
+        client=None) -> Result:
+    """Render job's frames and write them; progress(done, total) after each frame rendered. client: a
+    Dask client (farm.cluster.client) whose workers render the frames, else they render here."""
     if job.video:
-        return _write_video(job, progress, on_frame)
-    return _write_frames(job, progress, on_frame)
+        return _write_video(job, progress, on_frame, client)
+    return _write_frames(job, progress, on_frame, client)
+
+
+def _pixels(job: Job, todo, client) -> Iterator[tuple[int, object, float, float]]:
+    """(index, 8-bit pixels or farm.stream.Failed, seconds for the frame, of which the render) for each
+    (index, scene, sample_scene) of todo, in order: rendered here, or by the client's workers a window
+    ahead (where the frame's seconds are the wait for it here, the farm's time per frame as seen)."""
+    from .image_io import to_8bit
+
+    frames = iter(todo)
+    if client is None:
+        while True:
+            start = time.perf_counter()
+            item = next(frames, None)  # the scene at its time, the preset: part of the frame's time
+            if item is None:
+                return
+            index, scene, sample_scene = item
+            rendering = time.perf_counter()
+            pixels = to_8bit(_render(job, scene, sample_scene))
+            end = time.perf_counter()
+            yield index, pixels, end - start, end - rendering
+    from .farm.cluster import task_resources, worker_count
+    from .farm.stream import in_order
+    from .farm.tasks import render_pixels
+    from .scene_io import scene_to_toml
+
+    def tasks():
+        for index, scene, sample_scene in frames:
+            samples = tuple(scene_to_toml(sample_scene(k)) for k in range(scene.quality["aa"])) \
+                if sample_scene else None
+            yield index, render_pixels, (scene_to_toml(scene), job.width, job.height, None, samples)
+
+    window = 2 * max(1, worker_count(client)) + 2  # the workers busy, a few frames in memory
+    last = time.perf_counter()
+    for index, pixels in in_order(client, tasks(), window, task_resources(client)):
+        now = time.perf_counter()
+        yield index, pixels, now - last, now - last
+        last = now
 
 
 def _render(job: Job, scene: Scene, sample_scene: Callable[[int], Scene] | None = None):
-    """The frame's colour, float sRGB H x W x 3; sample_scene: each sample's scene (motion blur)."""
+    """The frame's colour, float sRGB H x W x 3, rendered here; sample_scene: each sample's scene."""
     from . import render
 
     return render(scene, job.width, job.height, sample_scene=sample_scene).color
@@ -272,7 +312,9 @@ def _blur_record(job: Job, scene: Scene, sample_scene: Callable[[int], Scene] | 
             f"sample_scenes_sha256 = \"{digest.hexdigest()}\"\n")
 
 
-def _write_frames(job: Job, progress: ProgressCallback | None, on_frame: FrameCallback | None) -> Result:
+def _write_frames(job: Job, progress: ProgressCallback | None, on_frame: FrameCallback | None,
+                  client=None) -> Result:
+    from .farm.stream import Failed
     from .image_io import save_png
 
     result = Result()
@@ -291,15 +333,19 @@ def _write_frames(job: Job, progress: ProgressCallback | None, on_frame: FrameCa
                                   f"(t = {job.times[index]:g} s, {job.width}x{job.height}{_shutter(job)}); "
                                   "pass --overwrite to replace it")
         todo.append((index, scene, sample_scene, path))
-    for done, (index, scene, sample_scene, path) in enumerate(todo, start=1):
+    scenes = {index: (scene, sample_scene, path) for index, scene, sample_scene, path in todo}
+    rendering = ((index, scene, sample_scene) for index, scene, sample_scene, _ in todo)
+    for done, (index, pixels, took, render_s) in enumerate(_pixels(job, rendering, client), start=1):
         start = time.perf_counter()
-        colour = _render(job, scene, sample_scene)
-        rendered = time.perf_counter()
-        record = _blur_record(job, scene, sample_scene)
-        save_png(path, colour, scene, overwrite=job.overwrite, texts={BLUR_KEY: record} if record else None)
-        result.rendered += 1
-        if on_frame:
-            on_frame(index, time.perf_counter() - start, rendered - start)
+        if isinstance(pixels, Failed):
+            result.failed.append(pixels)  # the others go on: a rerun renders only what is missing
+        else:
+            scene, sample_scene, path = scenes[index]
+            record = _blur_record(job, scene, sample_scene)
+            save_png(path, pixels, scene, overwrite=job.overwrite, texts={BLUR_KEY: record} if record else None)
+            result.rendered += 1
+            if on_frame:
+                on_frame(index, took + time.perf_counter() - start, render_s)
         if progress:
             progress(done, len(todo))
     return result
@@ -352,9 +398,10 @@ def _recorded_blur(path: Path) -> str | None:
         return png_text.find_text(handle, BLUR_KEY, os.fstat(handle.fileno()).st_size)
 
 
-def _write_video(job: Job, progress: ProgressCallback | None, on_frame: FrameCallback | None) -> Result:
+def _write_video(job: Job, progress: ProgressCallback | None, on_frame: FrameCallback | None,
+                 client=None) -> Result:
     av = _pyav()
-    from .image_io import to_8bit
+    from .farm.stream import Failed
 
     result = Result()
     total = len(job.indices)
@@ -366,22 +413,21 @@ def _write_video(job: Job, progress: ProgressCallback | None, on_frame: FrameCal
         try:
             stream = _video_stream(container, job)
             interpolation = _accurate(av)
-            for done, index in enumerate(job.indices, start=1):
+            todo = ((index, scene, job.frame_samples(index, scene))
+                    for index, scene in ((i, job.frame_scene(i)) for i in job.indices))
+            for done, (index, pixels, took, render_s) in enumerate(_pixels(job, todo, client), start=1):
                 start = time.perf_counter()
-                scene = job.frame_scene(index)
-                sample_scene = job.frame_samples(index, scene)
-                rendering = time.perf_counter()
-                colour = _render(job, scene, sample_scene)
-                rendered = time.perf_counter()
-                colour = to_8bit(colour)
-                frame = av.VideoFrame.from_ndarray(colour, format="rgb24")
+                if isinstance(pixels, Failed):  # a video has no hole to leave: nothing is published
+                    raise OutputError(f"{shown_source(job.output)}: frame {index} failed on every try: "
+                                      f"{pixels.error}; no video written (a folder of PNG frames keeps the rest)")
+                frame = av.VideoFrame.from_ndarray(pixels, format="rgb24")
                 frame = frame.reformat(format="yuv420p", dst_colorspace="ITU709", dst_color_range="MPEG",
                                        interpolation=interpolation)
                 frame.pts = done - 1
                 container.mux(stream.encode(frame))
                 result.rendered += 1
                 if on_frame:
-                    on_frame(index, time.perf_counter() - start, rendered - rendering)
+                    on_frame(index, took + time.perf_counter() - start, render_s)
                 if progress:
                     progress(done, total)
             container.mux(stream.encode(None))  # what the encoder still holds (B-frames, lookahead)

@@ -159,6 +159,7 @@ def _render(argv: list[str]) -> int:
     parser.add_argument("--size", type=_size, default=(1280, 720), metavar="WxH", help="default 1280x720")
     parser.add_argument("--overwrite", action="store_true", help="replace OUTPUT if it exists")
     parser.add_argument("--quality", metavar="PRESET", help="apply a quality preset: draft, preview or final")
+    _farm_arguments(parser, "the image's tiles")
     args = parser.parse_args(argv)
     from . import load_scene, render, save_png
     from .presets import with_preset
@@ -176,11 +177,33 @@ def _render(argv: list[str]) -> int:
     if os.path.lexists(output) and not args.overwrite:  # fail before the render, not after it (a dangling link too)
         raise OutputError(f"{shown_source(output)}: already exists (pass --overwrite to replace it)")
     width, height = args.size
+    farmed = ""
     with _progress_bar(f"rendering {width}x{height}") as progress:
-        frame = render(scene, width, height, progress=progress)
-    written = save_png(output, frame.color, scene, overwrite=args.overwrite)
-    print(f"wrote {written} ({width}x{height}, {scene.label})")
+        if _farmed(args):
+            from .farm.cluster import client, worker_count
+            from .farm.poster import render_poster
+
+            with client(args.workers, args.scheduler) as farm:
+                pixels = render_poster(farm, scene, width, height, progress=progress)
+                farmed = f", tiles on {worker_count(farm)} workers"
+        else:
+            pixels = render(scene, width, height, progress=progress).color
+    written = save_png(output, pixels, scene, overwrite=args.overwrite)
+    print(f"wrote {written} ({width}x{height}, {scene.label}{farmed})")
     return 0
+
+
+def _farm_arguments(parser, what: str) -> None:
+    parser.add_argument("--workers", type=_positive, default=1, metavar="N",
+                        help=f"render {what} on a local Dask cluster of N worker processes (default 1: here, "
+                        "in this process); needs the [farm] extra")
+    parser.add_argument("--scheduler", metavar="tcp://HOST:PORT",
+                        help=f"render {what} on the Dask cluster at this address (its workers started with "
+                        "`dask worker tcp://HOST:PORT --nthreads 1`)")
+
+
+def _farmed(args) -> bool:
+    return args.scheduler is not None or args.workers > 1
 
 
 class _progress_bar:
@@ -223,6 +246,7 @@ def _animate(argv: list[str]) -> int:
                         "[animation] shutter, 0)")
     parser.add_argument("--overwrite", action="store_true", help="replace OUT.mp4, or frames in OUT_DIR that hold "
                         "something else")
+    _farm_arguments(parser, "the frames")
     args = parser.parse_args(argv)
     import os
 
@@ -238,9 +262,16 @@ def _animate(argv: list[str]) -> int:
     if blur and samples == 1:
         print(f"fractalview: note: shutter {blur:g} blurs nothing with one sample a frame (quality.aa = 1): "
               "the samples are what is spread over the shutter's interval", file=sys.stderr)
-    with _progress_bar(f"animating {job.width}x{job.height}", unit="frame") as progress:
-        result = animate.run(job, progress)
     what = f"{job.width}x{job.height}, {job.fps:g} fps, frames {job.first}:{job.stop}, {job.scene.label}"
+    with _progress_bar(f"animating {job.width}x{job.height}", unit="frame") as progress:
+        if _farmed(args):
+            from .farm.cluster import client, worker_count
+
+            with client(args.workers, args.scheduler) as farm:
+                what += f", on {worker_count(farm)} workers"
+                result = animate.run(job, progress, client=farm)
+        else:
+            result = animate.run(job, progress)
     if blur:
         what += f", shutter {blur:g} over {samples} samples a frame"
     if job.video:
@@ -248,6 +279,12 @@ def _animate(argv: list[str]) -> int:
     else:
         kept = f"; {result.kept} already there" if result.kept else ""
         print(f"wrote {result.rendered} frames to {job.output}{os.sep} ({what}{kept})")
+    for failed in result.failed:
+        print(f"fractalview: frame {failed.index} failed on every try: {failed.error}", file=sys.stderr)
+    if result.failed:
+        print(f"fractalview: {len(result.failed)} frames missing; run the same command again to render them",
+              file=sys.stderr)
+        return 1
     return 0
 
 

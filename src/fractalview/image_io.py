@@ -16,6 +16,9 @@ from .scene_io import PNG_SCENE_KEY, scene_to_toml
 
 
 def to_8bit(colour: np.ndarray) -> np.ndarray:
+    """Float sRGB in [0, 1] as 8-bit; pixels already 8-bit (a farm's) as they are."""
+    if colour.dtype == np.uint8:
+        return colour
     return (np.clip(np.nan_to_num(colour), 0.0, 1.0) * 255.0 + 0.5).astype(np.uint8)
 
 

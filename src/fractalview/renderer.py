@@ -94,29 +94,36 @@ class Renderer:
 
     def render(self, scene: Scene, width: int, height: int, tile: int = DEFAULT_TILE,
                progress: ProgressCallback | None = None,
-               sample_scene: Callable[[int], Scene] | None = None) -> Frame:
+               sample_scene: Callable[[int], Scene] | None = None,
+               region: tuple[int, int, int, int] | None = None) -> Frame:
         """scene.quality["aa"] jittered samples per pixel, averaged. sample_scene(k), when given, is the
         scene sample k draws (motion blur: animation.sample_scenes); each must compile to scene's program,
-        as the scenes of one animation do (keys drive uniforms only)."""
+        as the scenes of one animation do (keys drive uniforms only). region (x, y, w, h; y from the top):
+        only that part of the width x height image, a w x h Frame; each pixel is what the whole image has
+        there, since a pixel's ray depends on its place alone (the farm's poster tiles)."""
         if width < 1 or height < 1:
             raise ValueError(f"image size must be at least 1x1, got {width}x{height}")
+        rx, ry, rw, rh = region if region is not None else (0, 0, width, height)
+        if not (0 <= rx and 0 <= ry and rw >= 1 and rh >= 1 and rx + rw <= width and ry + rh <= height):
+            raise ValueError(f"region {region} is not within the {width}x{height} image")
         samples = scene.quality["aa"]
         scenes = self._sample_scenes(scene, samples, sample_scene)
-        colour = np.zeros((height, width, 3), np.float32)
-        aux = np.zeros((height, width, 4), np.float32)
-        normal = np.zeros((height, width, 3), np.float32)
-        stages = np.zeros((height, width, 4), np.float32)
-        tiles = list(_tiles(width, height, tile))
-        target = self.target(min(tile, width), min(tile, height))
+        colour = np.zeros((rh, rw, 3), np.float32)
+        aux = np.zeros((rh, rw, 4), np.float32)
+        normal = np.zeros((rh, rw, 3), np.float32)
+        stages = np.zeros((rh, rw, 4), np.float32)
+        tiles = [(rx + x, ry + y, w, h) for x, y, w, h in _tiles(rw, rh, tile)]
+        target = self.target(min(tile, rw), min(tile, rh))
         for done, (x, y, w, h) in enumerate(tiles, start=1):
+            at = (slice(y - ry, y - ry + h), slice(x - rx, x - rx + w))
             for sample in range(samples):
                 self.draw(scenes[sample], width, height, (x, y, w, h), target, _jitter(sample))
                 outputs = [_read(target, i, w, h) for i in range(OUTPUTS)]
-                colour[y:y + h, x:x + w] += outputs[0][..., :3]
+                colour[at] += outputs[0][..., :3]
                 if sample == 0:  # AOVs come from the pixel centre's ray
-                    aux[y:y + h, x:x + w] = outputs[1]
-                    normal[y:y + h, x:x + w] = outputs[2][..., :3]
-                    stages[y:y + h, x:x + w] = outputs[3]
+                    aux[at] = outputs[1]
+                    normal[at] = outputs[2][..., :3]
+                    stages[at] = outputs[3]
             self.ctx.finish()
             if progress:
                 progress(done, len(tiles))

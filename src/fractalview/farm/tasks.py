@@ -1,0 +1,41 @@
+"""What a farm worker runs. Each worker process keeps one renderer (one EGL context, its programs
+compiled once) for all its tasks, on one thread of its own: a GL context is current on the thread that
+made it, and a Dask worker may run tasks on several threads (--nthreads), so every render goes through
+that one thread, one at a time.
+
+A task takes its scenes as TOML text and gives back 8-bit sRGB pixels (image_io.to_8bit, as the
+in-process path writes them): a quarter of the float colour's bytes to move, and the same bytes after.
+"""
+
+from __future__ import annotations
+
+import threading
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+
+_lock = threading.Lock()
+_thread: ThreadPoolExecutor | None = None  # the one thread that owns this process's GL context
+
+
+def render_pixels(scene_toml: str, width: int, height: int, region: tuple[int, int, int, int] | None = None,
+                  sample_tomls: tuple[str, ...] | None = None) -> np.ndarray:
+    """The 8-bit pixels (h, w, 3) of `region` (x, y, w, h; default all) of the width x height image of
+    the scene; sample_tomls: each AA sample's scene (motion blur), else every sample draws the scene."""
+    global _thread
+    with _lock:
+        if _thread is None:
+            _thread = ThreadPoolExecutor(max_workers=1, thread_name_prefix="fractalview-render")
+    return _thread.submit(_render, scene_toml, width, height, region, sample_tomls).result()
+
+
+def _render(scene_toml: str, width: int, height: int, region, sample_tomls) -> np.ndarray:
+    from .. import default_renderer
+    from ..image_io import to_8bit
+    from ..scene_io import scene_from_toml
+
+    scene = scene_from_toml(scene_toml, "<farm task>")
+    samples = [scene_from_toml(text, "<farm task sample>") for text in sample_tomls] if sample_tomls else None
+    frame = default_renderer().render(scene, width, height, region=region,
+                                      sample_scene=samples.__getitem__ if samples else None)
+    return to_8bit(frame.color)
