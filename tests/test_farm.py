@@ -240,3 +240,13 @@ def test_bad_farm_options_are_one_line(tmp_path, args, message):
     assert done.returncode == 2
     assert message in done.stderr and "Traceback" not in done.stderr
     assert not (tmp_path / "x.png").exists()
+
+
+def test_a_worker_with_other_shaders_refuses_the_task():
+    from fractalview.farm.tasks import OtherShaders, render_pixels, shader_key
+
+    scene = fractalview.load_scene(ROOT / "scenes" / "mandelbulb.toml")
+    text = scene_to_toml(scene)
+    assert render_pixels(text, 8, 6, None, None, shader_key(scene)).shape == (6, 8, 3)
+    with pytest.raises(OtherShaders, match="same fractalview"):
+        render_pixels(text, 8, 6, None, None, "0123456789abcdef")

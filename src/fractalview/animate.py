@@ -276,14 +276,15 @@ def _pixels(job: Job, todo, client) -> Iterator[tuple[int, object, float, float]
             yield index, pixels, end - start, end - rendering
     from .farm.cluster import task_resources, worker_count
     from .farm.stream import in_order
-    from .farm.tasks import render_pixels
+    from .farm.tasks import render_pixels, shader_key
     from .scene_io import scene_to_toml
 
     def tasks():
         for index, scene, sample_scene in frames:
             samples = tuple(scene_to_toml(sample_scene(k)) for k in range(scene.quality["aa"])) \
                 if sample_scene else None
-            yield index, render_pixels, (scene_to_toml(scene), job.width, job.height, None, samples)
+            yield index, render_pixels, (scene_to_toml(scene), job.width, job.height, None, samples,
+                                         shader_key(scene))
 
     window = 2 * max(1, worker_count(client)) + 2  # the workers busy, a few frames in memory
     last = time.perf_counter()

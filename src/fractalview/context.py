@@ -19,14 +19,21 @@ def get_context() -> moderngl.Context:
 
 
 def headless_context() -> moderngl.Context:
+    """The process's headless context, made on first use (current on the thread that made it)."""
     global _headless
     if _headless is None:
-        try:
-            _headless = moderngl.create_context(standalone=True, backend="egl", require=330)
-        except Exception as exc:
-            raise ContextError(
-                f"cannot create a headless OpenGL context through EGL ({exc}); on Debian install "
-                "libegl1 libegl-mesa0 libgl1-mesa-dri libgles2 (scripts/install-system-deps.sh)") from None
-        if "softpipe" in _headless.info.get("GL_RENDERER", "").lower():
-            raise ContextError("EGL gave Mesa's softpipe, 100x slower than llvmpipe; refusing to render with it")
+        _headless = new_headless_context()
     return _headless
+
+
+def new_headless_context() -> moderngl.Context:
+    """A headless EGL context of its own, current on this thread (a farm worker's render thread)."""
+    try:
+        context = moderngl.create_context(standalone=True, backend="egl", require=330)
+    except Exception as exc:
+        raise ContextError(
+            f"cannot create a headless OpenGL context through EGL ({exc}); on Debian install "
+            "libegl1 libegl-mesa0 libgl1-mesa-dri libgles2 (scripts/install-system-deps.sh)") from None
+    if "softpipe" in context.info.get("GL_RENDERER", "").lower():
+        raise ContextError("EGL gave Mesa's softpipe, 100x slower than llvmpipe; refusing to render with it")
+    return context

@@ -15,7 +15,7 @@ import numpy as np
 from ..scene import Scene
 from .cluster import FarmError, task_resources, worker_count
 from .stream import Failed, in_order
-from .tasks import render_pixels
+from .tasks import render_pixels, shader_key
 
 TILE = 1024
 
@@ -33,7 +33,8 @@ def render_poster(client, scene: Scene, width: int, height: int, tile: int = TIL
     text = scene_to_toml(scene)
     parts = regions(width, height, tile)
     image = np.zeros((height, width, 3), np.uint8)
-    tasks = ((i, render_pixels, (text, width, height, region)) for i, region in enumerate(parts))
+    key = shader_key(scene)
+    tasks = ((i, render_pixels, (text, width, height, region, None, key)) for i, region in enumerate(parts))
     window = 2 * max(1, worker_count(client)) + 2
     for done, (i, pixels) in enumerate(in_order(client, tasks, window, task_resources(client)), start=1):
         if isinstance(pixels, Failed):
