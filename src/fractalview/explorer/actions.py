@@ -20,7 +20,6 @@ from .camera_controller import FLY, ORBIT
 from .edits import set_value
 from .timeline import animated
 from .input import FrameInput
-from .progressive import CONVERGED
 
 DIGITS = {getattr(glfw, f"KEY_{n}"): n for n in range(1, 10)}
 SPEED_KEYS = {glfw.KEY_EQUAL: 1, glfw.KEY_KP_ADD: 1, glfw.KEY_MINUS: -1, glfw.KEY_KP_SUBTRACT: -1}
@@ -235,8 +234,7 @@ class Actions:
             return
         w, h = self.framebuffer_size
         size, samples = (w * scale, h * scale), self.shot_samples
-        converged = (self.scheduler.phase == CONVERGED and self.scheduler.accumulated == samples
-                     and self._drawn is not None and self._drawn[0] == self.shown and size == self.view.size)
+        converged = self.viewer.shows(self.shown, size) and self.scheduler.accumulated == samples
         if converged and not self.programs.error:
             self._write_screenshot(self.view.read_accumulation(), screenshots.shot_scene(self.shown, samples))
         else:

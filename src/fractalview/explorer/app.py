@@ -4,6 +4,7 @@ to the Scene, draw what the progressive scheduler asks for within the frame budg
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 import os
@@ -22,23 +23,18 @@ from imgui_bundle import imgui  # noqa: E402
 from imgui_bundle.python_backends.glfw_backend import GlfwRenderer  # noqa: E402
 
 from ..context import ContextError  # noqa: E402
-from ..presets import presets, with_preset  # noqa: E402
 from ..renderer import Renderer  # noqa: E402
-from ..scene import Scene, SceneError  # noqa: E402
-from ..shader_build import ShaderError, structural_defines  # noqa: E402
+from ..scene import Scene  # noqa: E402
 from . import hot_reload, screenshots  # noqa: E402
 from .actions import Actions, save_path  # noqa: E402
 from .bookmarks import Bookmarks  # noqa: E402
 from .camera_controller import CameraController  # noqa: E402
-from .effect_costs import EffectCosts  # noqa: E402
-from .gl_view import GLView  # noqa: E402
 from .input import Input  # noqa: E402
 from .panel import Panel  # noqa: E402
-from .programs import Programs  # noqa: E402
-from .progressive import Scheduler  # noqa: E402
 from .settings import Settings  # noqa: E402
 from .surface import closest_approach, distance_function  # noqa: E402
 from .timeline import Timeline  # noqa: E402
+from .viewer import Viewer  # noqa: E402
 from .undo import UndoStack  # noqa: E402
 
 
@@ -58,9 +54,6 @@ class Stats:
         self.render_ms += w * (1000.0 * render_s - self.render_ms)
 
 
-DRAFT = "draft"  # the quality preset previews are drawn with while the view moves
-
-
 class App(Actions):
     def __init__(self, scene: Scene, source: str | None, settings: Settings):
         self.settings = settings
@@ -77,8 +70,6 @@ class App(Actions):
         self.undo = UndoStack(scene)
         self.timeline = Timeline()  # the time drawn, for a scene with an [animation] table
         self.frame_budget_s = settings.budget_s  # for the whole frame; the fractal gets what is left
-        self.scheduler = Scheduler(budget_s=settings.budget_s)
-        self.effect_costs = EffectCosts()
         self.bookmarks = Bookmarks(settings.bookmarks)
         self.stats = Stats()
         self.panel = Panel()
@@ -87,8 +78,6 @@ class App(Actions):
         self._distance_scene = None
         self.controller = CameraController(self._distance)
         self.camera_distance = math.nan
-        self._drawn = None
-        self._draft_of = None
         self._frames_drawn = 0
         self._open_window()
         self.watcher = hot_reload.ShaderWatcher()
@@ -113,8 +102,7 @@ class App(Actions):
         glfw.swap_interval(1)
         self.ctx = moderngl.create_context()
         self.renderer = Renderer(self.ctx)
-        self.programs = Programs(self.renderer)
-        self.view = GLView(self.ctx, self.renderer)
+        self.viewer = Viewer(self.ctx, self.renderer, self.settings.budget_s)
         imgui.create_context()
         imgui.get_io().set_ini_filename(None)
         self.backend = GlfwRenderer(self.window, attach_callbacks=False)
@@ -186,7 +174,6 @@ class App(Actions):
         fb = self.framebuffer_size
         if fb[0] > 0 and fb[1] > 0:  # a minimised window has no framebuffer
             self.scheduler.budget_s = max(0.4 * self.frame_budget_s, self.frame_budget_s - self.stats.overhead_s)
-            self.view.resize(fb)
             render_s, jobs = self._draw_fractal(now, fb)
             self.view.present(fb)
         _ = self.ctx.error  # clear anything moderngl left, before PyOpenGL runs
@@ -211,91 +198,38 @@ class App(Actions):
         return self.timeline.scene_now(self.scene)
 
     def _draw_fractal(self, now: float, size: tuple[int, int]) -> tuple[float, int]:
-        scene = self.shown  # a new one each frame while playing: the scheduler sees the view moving
-        pair = self.programs.get(scene)
-        if pair is None:  # nothing has ever compiled: nothing to draw
-            return 0.0, 0
-        if self.programs.fresh(scene):
-            self.scheduler.skip_next()
-        preview = self._draft(scene)
-        drawn = (scene, id(pair[0]), self.programs.generation)
-        self.scheduler.begin_frame(now, size, drawn != self._drawn, self.samples)
-        self._drawn = drawn
-        spent, jobs = 0.0, 0
-        try:
-            if self.screenshot is not None:  # asked for: it goes first, the view refines with what is left
-                spent += self._screenshot_steps(spent)
-            while (job := self.scheduler.next_job(spent)) is not None:
-                t = time.perf_counter()
-                self.view.run(job, pair, preview if job.kind == "preview" else
-                              self.timeline.sample_scene(self.scene, job.sample))  # blurred over a shutter
-                self.ctx.finish()
-                took = time.perf_counter() - t
-                self.scheduler.finished(job, took)
-                spent += took
-                jobs += 1
-            if self.screenshot is None and not self.scheduler.busy:
-                spent += self._measure_effects(size, spent)
-        except (KeyError, moderngl.Error) as exc:  # declarations and scene out of step after a reload
-            self.reload_problem = f"cannot draw: {exc}"
+        job = self.screenshot
+        spent, jobs = self.viewer.draw(now, size, self.shown, self.samples,  # a new scene each frame while playing
+                                       functools.partial(self.timeline.sample_scene, self.scene),  # blur
+                                       job, measure_effects=not self.problems())
+        if self.viewer.problem:
+            self.reload_problem = self.viewer.problem
+        if job is not None and job.done:
+            self.screenshot = None
+            self._write_screenshot(job.colour(), job.scene)
         return spent, jobs
 
-    def _draft(self, scene: Scene) -> Scene:
-        """The scene as previews draw it while moving: with the draft quality preset, when that keeps
-        the same program (a preset that changed a compile-time option would cost a compile mid-move)."""
-        if self._draft_of is not None and self._draft_of[0] is scene:
-            return self._draft_of[1]
-        draft = scene
-        if DRAFT in presets():
-            try:
-                candidate = with_preset(scene, DRAFT)
-            except SceneError:
-                candidate = scene
-            if structural_defines(candidate) == structural_defines(scene):
-                draft = candidate
-        self._draft_of = (scene, draft)
-        return draft
+    # --- the viewer's parts, which the panel and the actions read --------------------------------------
+
+    @property
+    def scheduler(self):
+        return self.viewer.scheduler
+
+    @property
+    def programs(self):
+        return self.viewer.programs
+
+    @property
+    def view(self):
+        return self.viewer.view
+
+    @property
+    def effect_costs(self):
+        return self.viewer.effect_costs
 
     @property
     def drafting(self) -> bool:
-        """True when previews are drawn at the draft quality."""
-        return self._draft_of is not None and self._draft_of[1] is not self._draft_of[0]
-
-    def _screenshot_steps(self, spent: float) -> float:
-        job, used = self.screenshot, 0.0
-        pair = self.programs.get(job.scene)
-        while not job.done and (used == 0.0 or spent + used + self.scheduler.cost.high * job.pixels_next()
-                                < self.scheduler.budget_s):
-            t = time.perf_counter()
-            job.step(lambda scene, image, region, jitter: self.view.draw_offscreen(pair, scene, image, region, jitter))
-            used += time.perf_counter() - t
-        if job.done:
-            self.screenshot = None
-            self._write_screenshot(job.colour(), job.scene)
-        return used
-
-    def _measure_effects(self, size: tuple[int, int], spent: float) -> float:
-        """Time effect-cost tiles with what this frame's budget has left (at least one draw)."""
-        if self.problems():  # a broken shader (or scene) would be timed as nothing
-            return 0.0
-        cost = self.scheduler.cost
-        used = 0.0
-        while (m := self.effect_costs.next(self.shown, size, int(self.scheduler.budget_s / max(cost.per_pixel, 1e-12)),
-                                           self.scheduler.tile_side())) is not None:
-            if used > 0.0 and spent + used + cost.high * m.pixels > self.scheduler.budget_s:
-                break
-            try:
-                pair = self.renderer.program(m.scene)
-            except ShaderError:  # (cannot happen for a scene that compiled, less one effect)
-                self.effect_costs.record(m, math.nan)
-                continue
-            t = time.perf_counter()
-            self.view.draw_scratch(pair, m.scene, size, m.region)
-            self.ctx.finish()
-            took = time.perf_counter() - t
-            self.effect_costs.record(m, took)
-            used += took
-        return used
+        return self.viewer.drafting
 
     # --- what the panel reads --------------------------------------------------------------------------
 

@@ -47,8 +47,11 @@ void main() {
 
 
 class GLView:
-    def __init__(self, ctx: moderngl.Context, renderer: Renderer):
+    def __init__(self, ctx: moderngl.Context, renderer: Renderer, screen: moderngl.Framebuffer | None = None):
+        """screen: where present() puts the picture (default the window's framebuffer; an offscreen one
+        for the explorer benchmark, which has no window)."""
         self.ctx, self.renderer = ctx, renderer
+        self.screen = screen if screen is not None else ctx.screen
         self._present = ctx.program(vertex_shader=_VERTEX, fragment_shader=_PRESENT)
         self._present_vao = ctx.vertex_array(self._present, [])
         self.size = (0, 0)
@@ -84,8 +87,8 @@ class GLView:
 
     def _unbind(self) -> None:
         """Bind the window's framebuffer: never release a bound one (Mesa leaves an error behind)."""
-        if self.ctx.screen is not None:
-            self.ctx.screen.use()
+        if self.screen is not None:
+            self.screen.use()
 
     # --- drawing ------------------------------------------------------------------------------------
 
@@ -154,8 +157,8 @@ class GLView:
             self._present["u_preview_size"].value = tuple(float(v) for v in self.preview_size)
             self._present_vao.render(moderngl.TRIANGLES, vertices=3)
         if framebuffer_size == self.size:
-            self.ctx.copy_framebuffer(self.ctx.screen, self.display_fbo)
-        self.ctx.screen.use()  # the panel is drawn next, into the window
+            self.ctx.copy_framebuffer(self.screen, self.display_fbo)
+        self.screen.use()  # the panel is drawn next, into the window
         self.ctx.viewport = (0, 0, *framebuffer_size)
 
     # --- reading back -------------------------------------------------------------------------------

@@ -1,0 +1,135 @@
+"""The explorer's drawing without its window: each frame, what the progressive scheduler asks for within
+the frame budget (previews while the view moves, at the draft quality where that keeps the program;
+full-resolution tiles and anti-aliasing passes when still), a screenshot's tiles first when one is being
+taken, and effect-cost timing with what an idle frame leaves.
+
+The window (app.py) owns one and puts its picture on the screen under the panel; `fractalview bench
+explorer` owns one on an offscreen framebuffer and replays scripted sessions through it, so the
+benchmark times the very code the window runs.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from typing import Callable
+
+import moderngl
+
+from ..presets import presets, with_preset
+from ..renderer import Renderer
+from ..scene import Scene, SceneError
+from ..shader_build import ShaderError, structural_defines
+from .effect_costs import EffectCosts
+from .gl_view import GLView
+from .programs import Programs
+from .progressive import Scheduler
+
+DRAFT = "draft"  # the quality preset previews are drawn with while the view moves
+
+
+class Viewer:
+    def __init__(self, ctx: moderngl.Context, renderer: Renderer, budget_s: float,
+                 screen: moderngl.Framebuffer | None = None):
+        self.ctx, self.renderer = ctx, renderer
+        self.programs = Programs(renderer)
+        self.view = GLView(ctx, renderer, screen)
+        self.scheduler = Scheduler(budget_s=budget_s)
+        self.effect_costs = EffectCosts()
+        self.problem = ""  # a draw that failed (declarations and scene out of step after a reload)
+        self._drawn = None
+        self._draft_of: tuple[Scene, Scene] | None = None
+
+    def draw(self, now: float, size: tuple[int, int], scene: Scene, samples: int,
+             sample_scene: Callable[[int], Scene] | None = None, screenshot=None,
+             measure_effects: bool = True) -> tuple[float, int]:
+        """This frame's draws of `scene` at `size` (seconds spent, draws made); sample_scene(k): the scene
+        accumulated pass k draws (motion blur), else the scene. A screenshot job's steps go first."""
+        self.view.resize(size)
+        pair = self.programs.get(scene)
+        if pair is None:  # nothing has ever compiled: nothing to draw
+            return 0.0, 0
+        if self.programs.fresh(scene):
+            self.scheduler.skip_next()
+        preview = self.draft(scene)
+        drawn = (scene, id(pair[0]), self.programs.generation)
+        self.scheduler.begin_frame(now, size, drawn != self._drawn, samples)
+        self._drawn = drawn
+        spent, jobs = 0.0, 0
+        self.problem = ""
+        try:
+            if screenshot is not None:  # asked for: it goes first, the view refines with what is left
+                spent += self._screenshot_steps(screenshot, spent)
+            while (job := self.scheduler.next_job(spent)) is not None:
+                t = time.perf_counter()
+                self.view.run(job, pair, preview if job.kind == "preview" else
+                              sample_scene(job.sample) if sample_scene else scene)
+                self.ctx.finish()
+                took = time.perf_counter() - t
+                self.scheduler.finished(job, took)
+                spent += took
+                jobs += 1
+            if measure_effects and screenshot is None and not self.scheduler.busy:
+                spent += self._measure_effects(scene, size, spent)
+        except (KeyError, moderngl.Error) as exc:
+            self.problem = f"cannot draw: {exc}"
+        return spent, jobs
+
+    def shows(self, scene: Scene, size: tuple[int, int]) -> bool:
+        """True when the accumulation holds this scene, converged, at this size (a screenshot can take it)."""
+        return (self.scheduler.phase == "converged" and self._drawn is not None and self._drawn[0] == scene
+                and size == self.view.size)
+
+    def draft(self, scene: Scene) -> Scene:
+        """The scene as previews draw it while moving: with the draft quality preset, when that keeps
+        the same program (a preset that changed a compile-time option would cost a compile mid-move)."""
+        if self._draft_of is not None and self._draft_of[0] is scene:
+            return self._draft_of[1]
+        draft = scene
+        if DRAFT in presets():
+            try:
+                candidate = with_preset(scene, DRAFT)
+            except SceneError:
+                candidate = scene
+            if structural_defines(candidate) == structural_defines(scene):
+                draft = candidate
+        self._draft_of = (scene, draft)
+        return draft
+
+    @property
+    def drafting(self) -> bool:
+        """True when previews are drawn at the draft quality."""
+        return self._draft_of is not None and self._draft_of[1] is not self._draft_of[0]
+
+    def _screenshot_steps(self, job, spent: float) -> float:
+        used = 0.0
+        pair = self.programs.get(job.scene)
+        while not job.done and (used == 0.0 or spent + used + self.scheduler.cost.high * job.pixels_next()
+                                < self.scheduler.budget_s):
+            t = time.perf_counter()
+            job.step(lambda scene, image, region, jitter: self.view.draw_offscreen(pair, scene, image, region, jitter))
+            used += time.perf_counter() - t
+        return used
+
+    def _measure_effects(self, scene: Scene, size: tuple[int, int], spent: float) -> float:
+        """Time effect-cost tiles with what this frame's budget has left (at least one draw)."""
+        if self.programs.error:  # a broken shader would be timed as nothing
+            return 0.0
+        cost = self.scheduler.cost
+        used = 0.0
+        while (m := self.effect_costs.next(scene, size, int(self.scheduler.budget_s / max(cost.per_pixel, 1e-12)),
+                                           self.scheduler.tile_side())) is not None:
+            if used > 0.0 and spent + used + cost.high * m.pixels > self.scheduler.budget_s:
+                break
+            try:
+                pair = self.renderer.program(m.scene)
+            except ShaderError:  # (cannot happen for a scene that compiled, less one effect)
+                self.effect_costs.record(m, math.nan)
+                continue
+            t = time.perf_counter()
+            self.view.draw_scratch(pair, m.scene, size, m.region)
+            self.ctx.finish()
+            took = time.perf_counter() - t
+            self.effect_costs.record(m, took)
+            used += took
+        return used
