@@ -298,7 +298,7 @@ def _render(job: Job, scene: Scene, sample_scene: Callable[[int], Scene] | None 
     """The frame's colour, float sRGB H x W x 3, rendered here; sample_scene: each sample's scene."""
     from . import render
 
-    return render(scene, job.width, job.height, sample_scene=sample_scene).color
+    return render(scene, job.width, job.height, sample_scene=sample_scene, aovs=False).color
 
 
 def _blur_record(job: Job, scene: Scene, sample_scene: Callable[[int], Scene] | None) -> str | None:

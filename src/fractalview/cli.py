@@ -187,7 +187,7 @@ def _render(argv: list[str]) -> int:
                 pixels = render_poster(farm, scene, width, height, progress=progress)
                 farmed = f", tiles on {worker_count(farm)} workers"
         else:
-            pixels = render(scene, width, height, progress=progress).color
+            pixels = render(scene, width, height, progress=progress, aovs=False).color
     written = save_png(output, pixels, scene, overwrite=args.overwrite)
     print(f"wrote {written} ({width}x{height}, {scene.label}{farmed})")
     return 0
@@ -207,19 +207,29 @@ def _farmed(args) -> bool:
 
 
 class _progress_bar:
-    """A tqdm bar over tiles (or frames) that appears only when a render takes more than a moment."""
+    """A tqdm bar over tiles (or frames) that appears only when a render takes more than a moment; tqdm
+    itself is imported only then (20 ms of a quick render's start-up otherwise)."""
+
+    DELAY_S = 0.5
 
     def __init__(self, label: str, unit: str = "tile"):
         self.label, self.unit, self.bar = label, unit, None
 
     def __enter__(self):
+        import time
+
+        self.start = time.monotonic()
         return self
 
     def __call__(self, done: int, total: int) -> None:
         if self.bar is None:
+            import time
+
+            if done >= total or time.monotonic() - self.start < self.DELAY_S:
+                return
             from tqdm import tqdm
 
-            self.bar = tqdm(total=total, desc=self.label, unit=self.unit, delay=0.5, leave=False)
+            self.bar = tqdm(total=total, initial=done, desc=self.label, unit=self.unit, leave=False)
         self.bar.update(done - self.bar.n)
 
     def __exit__(self, *exc) -> None:

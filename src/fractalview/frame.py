@@ -1,4 +1,5 @@
-"""What a render returns: colour plus the arrays (AOVs) that tests and benchmarks read."""
+"""What a render returns: colour plus the arrays (AOVs) that tests and benchmarks read. A render asked
+for its colour alone (render(..., aovs=False): the CLI, animate, the farm) leaves the AOVs None."""
 
 from __future__ import annotations
 
@@ -10,12 +11,12 @@ import numpy as np
 @dataclass
 class Frame:
     color: np.ndarray     # float32 H x W x 3, sRGB in [0, 1], row 0 at the top
-    depth: np.ndarray     # float32 H x W, ray length to the hit, +inf where the ray missed
-    steps: np.ndarray     # int32 H x W, march steps of the primary ray
-    de_evals: np.ndarray  # int32 H x W, every DE evaluation of the pixel (march, normals, AO, shadows)
-    iterations: np.ndarray  # int32 H x W, fractal iterations summed over all the pixel's DE evaluations
-    normal: np.ndarray    # float32 H x W x 3, unit surface normal, 0 where the ray missed
-    stage_evals: np.ndarray  # int32 H x W x 4, DE evaluations by stage: march, normal, shadows, occlusion
+    depth: np.ndarray | None = None     # float32 H x W, ray length to the hit, +inf where the ray missed
+    steps: np.ndarray | None = None     # int32 H x W, march steps of the primary ray
+    de_evals: np.ndarray | None = None  # int32 H x W, every DE evaluation of the pixel (march, normals, AO, shadows)
+    iterations: np.ndarray | None = None  # int32 H x W, fractal iterations summed over all the pixel's DE evaluations
+    normal: np.ndarray | None = None    # float32 H x W x 3, unit surface normal, 0 where the ray missed
+    stage_evals: np.ndarray | None = None  # int32 H x W x 4, DE evaluations by stage: march, normal, shadows, occlusion
 
     STAGES = ("march", "normal", "shadows", "occlusion")
 

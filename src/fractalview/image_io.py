@@ -15,6 +15,9 @@ from .scene import Scene
 from .scene_io import PNG_SCENE_KEY, scene_to_toml
 
 
+COMPRESSION = 3  # zlib level: at 1280x720, 36 ms against level 6's 63 ms, for a file 3% larger
+
+
 def to_8bit(colour: np.ndarray) -> np.ndarray:
     """Float sRGB in [0, 1] as 8-bit; pixels already 8-bit (a farm's) as they are."""
     if colour.dtype == np.uint8:
@@ -30,7 +33,7 @@ def png_bytes(colour: np.ndarray, scene: Scene | None = None, texts: Mapping[str
     for keyword, text in (texts or {}).items():
         info.add_itxt(keyword, text)
     buffer = io.BytesIO()
-    Image.fromarray(to_8bit(colour), "RGB").save(buffer, format="PNG", pnginfo=info)
+    Image.fromarray(to_8bit(colour), "RGB").save(buffer, format="PNG", pnginfo=info, compress_level=COMPRESSION)
     return buffer.getvalue()
 
 

@@ -95,12 +95,13 @@ class Renderer:
     def render(self, scene: Scene, width: int, height: int, tile: int = DEFAULT_TILE,
                progress: ProgressCallback | None = None,
                sample_scene: Callable[[int], Scene] | None = None,
-               region: tuple[int, int, int, int] | None = None) -> Frame:
+               region: tuple[int, int, int, int] | None = None, aovs: bool = True) -> Frame:
         """scene.quality["aa"] jittered samples per pixel, averaged. sample_scene(k), when given, is the
         scene sample k draws (motion blur: animation.sample_scenes); each must compile to scene's program,
         as the scenes of one animation do (keys drive uniforms only). region (x, y, w, h; y from the top):
         only that part of the width x height image, a w x h Frame; each pixel is what the whole image has
-        there, since a pixel's ray depends on its place alone (the farm's poster tiles)."""
+        there, since a pixel's ray depends on its place alone (the farm's poster tiles). aovs=False: the
+        colour alone (the AOVs None), a quarter of the read-back and of the arrays to fill."""
         if width < 1 or height < 1:
             raise ValueError(f"image size must be at least 1x1, got {width}x{height}")
         rx, ry, rw, rh = region if region is not None else (0, 0, width, height)
@@ -109,18 +110,19 @@ class Renderer:
         samples = scene.quality["aa"]
         scenes = self._sample_scenes(scene, samples, sample_scene)
         colour = np.zeros((rh, rw, 3), np.float32)
-        aux = np.zeros((rh, rw, 4), np.float32)
-        normal = np.zeros((rh, rw, 3), np.float32)
-        stages = np.zeros((rh, rw, 4), np.float32)
+        if aovs:
+            aux = np.zeros((rh, rw, 4), np.float32)
+            normal = np.zeros((rh, rw, 3), np.float32)
+            stages = np.zeros((rh, rw, 4), np.float32)
         tiles = [(rx + x, ry + y, w, h) for x, y, w, h in _tiles(rw, rh, tile)]
         target = self.target(min(tile, rw), min(tile, rh))
         for done, (x, y, w, h) in enumerate(tiles, start=1):
             at = (slice(y - ry, y - ry + h), slice(x - rx, x - rx + w))
             for sample in range(samples):
                 self.draw(scenes[sample], width, height, (x, y, w, h), target, _jitter(sample))
-                outputs = [_read(target, i, w, h) for i in range(OUTPUTS)]
+                outputs = [_read(target, i, w, h) for i in range(OUTPUTS if aovs else 1)]
                 colour[at] += outputs[0][..., :3]
-                if sample == 0:  # AOVs come from the pixel centre's ray
+                if aovs and sample == 0:  # AOVs come from the pixel centre's ray
                     aux[at] = outputs[1]
                     normal[at] = outputs[2][..., :3]
                     stages[at] = outputs[3]
@@ -130,8 +132,12 @@ class Renderer:
         error = self.ctx.error
         if error != "GL_NO_ERROR":
             raise RuntimeError(f"OpenGL error after rendering: {error}")
+        if samples > 1:
+            colour /= samples
+        if not aovs:
+            return Frame(color=colour)
         depth = np.where(aux[..., 0] < 0.0, np.inf, aux[..., 0]).astype(np.float32)
-        return Frame(color=(colour / samples).astype(np.float32), depth=depth,
+        return Frame(color=colour, depth=depth,
                      steps=aux[..., 1].astype(np.int32), de_evals=aux[..., 2].astype(np.int32),
                      iterations=aux[..., 3].astype(np.int32), normal=normal,
                      stage_evals=stages.astype(np.int32))

@@ -57,6 +57,6 @@ def _render(scene_toml: str, width: int, height: int, region, sample_tomls, expe
         raise OtherShaders("this worker composes another shader for the scene than the client: install the "
                            "same fractalview (and shaders/) on every worker")
     samples = [scene_from_toml(text, "<farm task sample>") for text in sample_tomls] if sample_tomls else None
-    frame = _renderer.render(scene, width, height, region=region,
-                                      sample_scene=samples.__getitem__ if samples else None)
+    frame = _renderer.render(scene, width, height, region=region, aovs=False,
+                             sample_scene=samples.__getitem__ if samples else None)
     return to_8bit(frame.color)
