@@ -344,6 +344,20 @@ def test_effect_costs_time_each_effect_against_the_scene_without_it():
     assert costs.next(scene.with_effect("fog", True), (1280, 720), 1000, 128).variant == WITH
 
 
+def test_an_effect_cost_within_the_noise_is_never_shown_negative():
+    scene = scene_of("mandelbulb")
+    costs = EffectCosts(repeats=5, warmups=1)
+    noise = iter([0.0, 3e-4, -3e-4, 1e-4, -1e-4, 2e-4] * 100)  # the machine's, per draw
+    while (m := costs.next(scene, (1280, 720), 1280 * 720 // 4, 128)) is not None:
+        dear = 4e-8 if "soft_shadows" in m.scene.effects else 0.0  # ao costs nothing; shadows a lot
+        costs.record(m, m.pixels * (1e-7 + dear) + next(noise))
+    assert costs.noise_ms["ao"] > 0.0
+    assert costs.shown("ao").startswith("< ") and "-" not in costs.shown("ao")
+    assert costs.shown("soft_shadows") == f"{costs.costs_ms['soft_shadows']:.1f} ms"
+    assert costs.costs_ms["soft_shadows"] == pytest.approx(1280 * 720 * 4e-5, rel=0.3)
+    assert costs.shown("fog") == ""
+
+
 def test_no_effects_nothing_to_measure():
     scene = scene_of("mandelbulb").with_effect("ao", False).with_effect("soft_shadows", False)
     assert EffectCosts().next(scene, (100, 100), 1000, 32) is None

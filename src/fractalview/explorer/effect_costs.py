@@ -8,7 +8,9 @@ march, shade and shadow differently. Two warm-up rounds come first (the first dr
 shader JIT, and llvmpipe compiles again for each new pipeline state). The cost shown is
 median(with) - median(without) over `repeats` rounds, scaled by pixel count from the tiles drawn to the
 whole window, in milliseconds per full frame. It is a measurement on this machine, noisy when other work
-shares the CPU; a negative difference is shown as it is, not hidden.
+shares the CPU, so each cost comes with its noise: half the spread of the rounds' differences. A cost
+within its noise is not told apart from nothing (shown() says "< noise"), so no cost is shown negative:
+taking an effect out cannot add work, and a negative difference is the machine's noise, not the effect's.
 """
 
 from __future__ import annotations
@@ -43,6 +45,7 @@ class EffectCosts:
     full_size: tuple[int, int] = (1, 1)
     measured_pixels: int = 0  # per round and variant
     costs_ms: dict[str, float] = field(default_factory=dict)
+    noise_ms: dict[str, float] = field(default_factory=dict)  # half the spread of the rounds' differences
     _plan: list[Measurement] = field(default_factory=list)
     _times: dict[tuple[str, int], float] = field(default_factory=dict)
 
@@ -69,6 +72,7 @@ class EffectCosts:
         self.scene, self.full_size = scene, full_size
         self._times, self._plan = {}, []
         self.costs_ms = {k: v for k, v in self.costs_ms.items() if k in scene.effects}
+        self.noise_ms = {k: v for k, v in self.noise_ms.items() if k in scene.effects}
         if not scene.effects:
             return
         tiles = plan_tiles(full_size, max(8, tile))
@@ -82,8 +86,20 @@ class EffectCosts:
                 self._plan += [Measurement(v, s, region, r, r < self.warmups) for v, s in variants]
 
     def _finish(self) -> None:
-        scale = self.full_size[0] * self.full_size[1] / max(1, self.measured_pixels)
+        scale = 1000.0 * self.full_size[0] * self.full_size[1] / max(1, self.measured_pixels)
         rounds = range(self.warmups, self.warmups + self.repeats)
         base = statistics.median(self._times[(WITH, r)] for r in rounds)
-        self.costs_ms = {name: 1000.0 * scale * (base - statistics.median(self._times[(name, r)] for r in rounds))
-                         for name in sorted(self.scene.effects)}
+        for name in sorted(self.scene.effects):
+            differences = [self._times[(WITH, r)] - self._times[(name, r)] for r in rounds]
+            self.costs_ms[name] = scale * (base - statistics.median(self._times[(name, r)] for r in rounds))
+            self.noise_ms[name] = scale * (max(differences) - min(differences)) / 2.0
+
+    def shown(self, name: str) -> str:
+        """The cost as the panel says it: "12.3 ms", "< 0.8 ms" within its noise, "" before it is known."""
+        cost = self.costs_ms.get(name)
+        if cost is None:
+            return ""
+        if cost != cost:
+            return "? ms"
+        noise = self.noise_ms.get(name, 0.0)
+        return f"< {max(noise, 0.05):.1f} ms" if cost <= noise else f"{cost:.1f} ms"

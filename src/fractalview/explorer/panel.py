@@ -337,7 +337,4 @@ class Panel:
 
 
 def _cost(app, name: str) -> str:
-    cost = app.effect_costs.costs_ms.get(name)
-    if cost is None:
-        return ""
-    return f"{cost:.1f} ms" if cost == cost else "? ms"
+    return app.effect_costs.shown(name)
