@@ -637,3 +637,30 @@ def test_drags_scrolls_and_drops(gathered_input):
     mouse._cursor_pos(None, 200, 200)
     frame = mouse.take()
     assert frame.look == (0, 0) and not frame.holding and frame.drops == []
+
+
+def test_an_idle_viewer_compiles_the_programs_one_effect_toggle_away(renderer):
+    """Once converged and its effect costs measured, each idle frame compiles (and draws a pixel with)
+    one neighbour, so that a toggle later costs no compile: the programs are the session's."""
+    from fractalview.explorer.viewer import PRECOMPILE_AFTER_S, Viewer
+
+    scene = scene_of("menger")
+    screen = renderer.ctx.framebuffer(color_attachments=[renderer.ctx.texture((24, 16), 4)])
+    viewer = Viewer(renderer.ctx, renderer, budget_s=1.0, screen=screen)
+    now = 0.0
+    for _ in range(400):  # converge and measure what the effects cost
+        viewer.draw(now, (24, 16), scene, 1)
+        now += 0.05
+        if not viewer.scheduler.busy and not viewer.effect_costs.measuring:
+            break
+    assert not viewer.scheduler.busy
+    now += PRECOMPILE_AFTER_S
+    neighbours = [scene.with_effect(name, name not in scene.effects) for name in catalog.effects()
+                  if not (set(catalog.effects()[name].attrs.get("excludes", "").split(",")) & set(scene.effects))]
+    for _ in range(len(neighbours) + 5):
+        viewer.draw(now, (24, 16), scene, 1)
+        now += 0.05
+    compiled = renderer.compilations
+    for neighbour in neighbours:
+        assert viewer.programs.get(neighbour) is not None
+    assert renderer.compilations == compiled  # every toggle's program was there already

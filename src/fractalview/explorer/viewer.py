@@ -1,7 +1,8 @@
 """The explorer's drawing without its window: each frame, what the progressive scheduler asks for within
 the frame budget (previews while the view moves, at the draft quality where that keeps the program;
 full-resolution tiles and anti-aliasing passes when still), a screenshot's tiles first when one is being
-taken, and effect-cost timing with what an idle frame leaves.
+taken, and in idle frames the effect-cost timing, then the programs one effect toggle away (compiled
+and drawn once, so that a toggle does not wait for the compiler and the JIT).
 
 The window (app.py) owns one and puts its picture on the screen under the panel; `fractalview bench
 explorer` owns one on an offscreen framebuffer and replays scripted sessions through it, so the
@@ -19,13 +20,15 @@ import moderngl
 from ..presets import presets, with_preset
 from ..renderer import Renderer
 from ..scene import Scene, SceneError
-from ..shader_build import ShaderError, structural_defines
+from .. import catalog
+from ..shader_build import ShaderError, structural_defines, structure_key
 from .effect_costs import EffectCosts
 from .gl_view import GLView
 from .programs import Programs
 from .progressive import Scheduler
 
 DRAFT = "draft"  # the quality preset previews are drawn with while the view moves
+PRECOMPILE_AFTER_S = 1.0  # idle this long (converged, costs measured): compile the neighbours, one a frame
 
 
 class Viewer:
@@ -39,6 +42,8 @@ class Viewer:
         self.problem = ""  # a draw that failed (declarations and scene out of step after a reload)
         self._drawn = None
         self._draft_of: tuple[Scene, Scene] | None = None
+        self._changed_at = -math.inf
+        self._warm: set[tuple] = set()  # structures compiled and drawn once (their JIT paid)
 
     def draw(self, now: float, size: tuple[int, int], scene: Scene, samples: int,
              sample_scene: Callable[[int], Scene] | None = None, screenshot=None,
@@ -53,6 +58,8 @@ class Viewer:
             self.scheduler.skip_next()
         preview = self.draft(scene)
         drawn = (scene, id(pair[0]), self.programs.generation)
+        if drawn != self._drawn:
+            self._changed_at = now
         self.scheduler.begin_frame(now, size, drawn != self._drawn, samples)
         self._drawn = drawn
         spent, jobs = 0.0, 0
@@ -71,6 +78,8 @@ class Viewer:
                 jobs += 1
             if measure_effects and screenshot is None and not self.scheduler.busy:
                 spent += self._measure_effects(scene, size, spent)
+                if not self.effect_costs.measuring and now - self._changed_at >= PRECOMPILE_AFTER_S:
+                    spent += self._precompile_neighbour(scene)
         except (KeyError, moderngl.Error) as exc:
             self.problem = f"cannot draw: {exc}"
         return spent, jobs
@@ -110,6 +119,30 @@ class Viewer:
             job.step(lambda scene, image, region, jitter: self.view.draw_offscreen(pair, scene, image, region, jitter))
             used += time.perf_counter() - t
         return used
+
+    def _precompile_neighbour(self, scene: Scene) -> float:
+        """In an idle frame, compile one of the scene's neighbours (each effect toggled) and draw a pixel
+        with it, so that the JIT is paid before the user toggles that effect: a toggle then shows at once.
+        Programs stay cached for the session (Renderer keeps them by source)."""
+        self._warm.add(structure_key(scene))
+        for name in catalog.effects():
+            try:
+                neighbour = scene.with_effect(name, name not in scene.effects)
+            except SceneError:  # excluded by an effect the scene has
+                continue
+            key = structure_key(neighbour)
+            if key in self._warm:
+                continue
+            self._warm.add(key)
+            t = time.perf_counter()
+            try:
+                pair = self.renderer.program(neighbour)
+            except ShaderError:
+                return time.perf_counter() - t
+            self.view.draw_scratch(pair, neighbour, (1, 1), (0, 0, 1, 1))
+            self.ctx.finish()
+            return time.perf_counter() - t
+        return 0.0
 
     def _measure_effects(self, scene: Scene, size: tuple[int, int], spent: float) -> float:
         """Time effect-cost tiles with what this frame's budget has left (at least one draw)."""
