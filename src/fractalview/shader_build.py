@@ -145,11 +145,16 @@ def structure_key(scene) -> tuple:
             tuple(sorted(scene.effects)), tuple(structural_defines(scene)))
 
 
-def fragment_source(scene, entry: str = "core/main.glsl", library: str | None = None) -> FragmentSource:
+def fragment_source(scene, entry: str = "core/main.glsl", library: str | None = None,
+                    passes: tuple[str, ...] = ()) -> FragmentSource:
     """The composed fragment shader; `entry` is the file holding main() (core/probe.glsl: the DE probe).
     Composed once per structure until the shaders are reloaded (catalog.reload): a draw reads no files.
-    `library` is another shaders/ folder to compose from (a benchmark's baseline: an earlier version)."""
-    return _composed(*structure_key(scene), entry, library)
+    `library` is another shaders/ folder to compose from (a benchmark's baseline: an earlier version).
+    `passes`: #defines of the renderer's passes this program works with (cone.DEFINE: the main pass reads
+    the cone pre-pass). The renderer asks for them where it draws those passes; they are not the scene's
+    structure, so a program composed without them (the explorer's) is the program of before."""
+    key = structure_key(scene)
+    return _composed(*key[:-1], key[-1] + tuple(passes), entry, library)
 
 
 @functools.cache
