@@ -1,6 +1,9 @@
 // The renderer proper, written once for every fractal: camera, distance, marcher, normals, lighting.
 #include "core/camera.glsl"
 #include "core/distance.glsl"
+#ifdef CONE_PREPASS
+#include "core/cone.glsl"
+#endif
 #include "core/march.glsl"
 #include "core/normals.glsl"
 #include "core/lighting.glsl"

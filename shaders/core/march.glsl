@@ -40,6 +40,12 @@ Hit march(vec3r ro, vec3 rd) {
     if (!march_span(ro, rd, span)) return h;
     // March from where the ray enters the bound: a far camera then loses no precision in p.
     real t0 = span.x;
+#ifdef CONE_PREPASS
+    // Start where the cone pre-pass (core/cone_main.glsl) has shown that no ray of this pixel's block meets
+    // the surface, nor comes within its hit epsilon of it; a block whose cone crossed the bound misses.
+    t0 = max(t0, cone_start());
+    if (t0 >= span.y) return h;
+#endif
     real t_end = span.y - t0;
     vec3r origin = ro + vec3r(rd) * t0;
     real step_scale = real(quality_step_factor * SCENE_STEP_FACTOR);

@@ -9,7 +9,7 @@ from typing import Callable, Iterator
 import moderngl
 import numpy as np
 
-from . import catalog, hybrid_build, tree_build
+from . import catalog, cone, hybrid_build, tree_build
 from .context import get_context
 from .camera_frame import view_frame
 from .frame import Frame
@@ -18,6 +18,8 @@ from .shader_build import ShaderError, explain_compile_error, fragment_source, s
 
 OUTPUTS = 4  # colour, aux, normal, stage evaluations: the outputs of core/main.glsl
 DEFAULT_TILE = 256  # pixels per tile side: about 30 ms per draw on llvmpipe
+CONE_UNIT = 0  # texture unit of the cone pre-pass's output in the main pass (its only sampler)
+MAX_CONE_TEXELS = 1 << 20  # Renderer.prepare draws a region's whole pre-pass up to this many blocks
 ProgressCallback = Callable[[int, int], None]
 
 
@@ -30,11 +32,15 @@ class Renderer:
         self._programs: dict[str, tuple[moderngl.Program, moderngl.VertexArray]] = {}
         self._targets: dict[tuple, moderngl.Framebuffer] = {}
         self.compilations = 0  # programs compiled so far: a slider drag must not add to this
+        self._cone_drawn: tuple | None = None  # what the last pre-pass drew (see _cone_texture)
 
     # --- programs -------------------------------------------------------------------------------
 
-    def program(self, scene: Scene, entry: str = "core/main.glsl") -> tuple[moderngl.Program, moderngl.VertexArray]:
-        source = fragment_source(scene, entry, self.library)
+    def program(self, scene: Scene, entry: str = "core/main.glsl",
+                passes: tuple[str, ...] = ()) -> tuple[moderngl.Program, moderngl.VertexArray]:
+        """The scene's program for `entry`; `passes`, the #defines of the renderer's passes it reads
+        (shader_build.fragment_source): draw() asks for cone.DEFINE where it draws the cone pre-pass."""
+        source = fragment_source(scene, entry, self.library, passes)
         cached = self._programs.get(source.key)
         if cached is None:
             try:
@@ -80,11 +86,16 @@ class Renderer:
              target: moderngl.Framebuffer, jitter: tuple[float, float] = (0.0, 0.0),
              entry: str = "core/main.glsl") -> None:
         """Draw region (x, y, w, h) of the whole width x height image, y counted from the top,
-        into the lower-left corner of `target`."""
-        program, vao = self.program(scene, entry)
-        self.set_uniforms(program, scene, width, height)
+        into the lower-left corner of `target`. A scene with [quality] cone gets the cone pre-pass first
+        (for this region's blocks; drawn once for the samples of one region)."""
+        k = cone.block_size(scene) if entry == "core/main.glsl" else 0
+        program, vao = self.program(scene, entry, (cone.DEFINE,) if k else ())
         x, y, w, h = region
-        program["u_tile_origin"].value = (float(x), float(height - y - h))
+        origin = (x, height - y - h)  # GL counts from the lower left
+        if k:
+            self._cone_pass(scene, width, height, origin, (w, h), k, program)
+        self.set_uniforms(program, scene, width, height)
+        program["u_tile_origin"].value = (float(origin[0]), float(origin[1]))
         jitter_uniform = program.get("u_jitter", None)
         if jitter_uniform is not None:
             jitter_uniform.value = jitter
@@ -116,6 +127,8 @@ class Renderer:
             stages = np.zeros((rh, rw, 4), np.float32)
         tiles = [(rx + x, ry + y, w, h) for x, y, w, h in _tiles(rw, rh, tile)]
         target = self.target(min(tile, rw), min(tile, rh))
+        if sample_scene is None:  # one pre-pass for every tile and sample (a blurred sample needs its own)
+            self.prepare(scene, width, height, (rx, ry, rw, rh))
         for done, (x, y, w, h) in enumerate(tiles, start=1):
             at = (slice(y - ry, y - ry + h), slice(x - rx, x - rx + w))
             for sample in range(samples):
@@ -141,6 +154,70 @@ class Renderer:
                      steps=aux[..., 1].astype(np.int32), de_evals=aux[..., 2].astype(np.int32),
                      iterations=aux[..., 3].astype(np.int32), normal=normal,
                      stage_evals=stages.astype(np.int32))
+
+    def prepare(self, scene: Scene, width: int, height: int, region: tuple[int, int, int, int]) -> None:
+        """Draw the cone pre-pass for all of `region` (x, y, w, h; y from the top) ahead of its tiles, if
+        the scene has one: one small draw, and one switch of framebuffers, instead of one per tile. The
+        tiles' draws find their blocks in it (a draw outside it draws its own)."""
+        k = cone.block_size(scene)
+        x, y, w, h = region
+        if k and -(-w // k) * -(-h // k) <= MAX_CONE_TEXELS:
+            self._cone_drawn = None  # drawn now, even if the last one holds it: a benchmark times it
+            self._cone_texture(scene, width, height, (x, height - y - h), (w, h), k)
+
+    def _cone_texture(self, scene: Scene, width: int, height: int, origin: tuple[int, int],
+                      size: tuple[int, int], k: int) -> tuple[moderngl.Framebuffer, tuple[int, int]]:
+        """The pre-pass texture holding the blocks of the draw at `origin` (its lower-left pixel in GL's
+        count) of `size`, and the block in its texel (0, 0): the one drawn last if it holds them (the
+        other samples and tiles of a region), else one drawn now for these blocks. Each block's value
+        depends on the block alone (cone.blocks), so it does not matter which draw made it."""
+        bx, by, nx, ny = cone.blocks(*origin, *size, k)
+        cone_program, cone_vao = self.program(scene, cone.ENTRY)
+        inputs = (cone_program.glo, scene, width, height, k)
+        if self._cone_drawn is not None:
+            drawn_inputs, (dx, dy, dnx, dny) = self._cone_drawn
+            if drawn_inputs == inputs and dx <= bx and dy <= by and bx + nx <= dx + dnx and by + ny <= dy + dny:
+                return self._cone_target(dnx, dny), (dx, dy)
+        target = self._cone_target(nx, ny)
+        self.set_uniforms(cone_program, scene, width, height)
+        cone_program["u_cone_block"].value = k
+        cone_program["u_cone_origin"].value = (bx, by)
+        target.use()
+        self.ctx.viewport = (0, 0, nx, ny)
+        cone_vao.render(moderngl.TRIANGLES, vertices=3)
+        self._cone_drawn = (inputs, (bx, by, nx, ny))
+        return target, (bx, by)
+
+    def _cone_pass(self, scene: Scene, width: int, height: int, origin: tuple[int, int], size: tuple[int, int],
+                   k: int, program: moderngl.Program) -> None:
+        """Bind the pre-pass texture holding this draw's blocks for `program`, the main pass."""
+        target, first = self._cone_texture(scene, width, height, origin, size, k)
+        target.color_attachments[0].use(CONE_UNIT)
+        for name, value in (("u_cone_start", CONE_UNIT), ("u_cone_block", k), ("u_cone_origin", first)):
+            uniform = program.get(name, None)
+            if uniform is not None:
+                uniform.value = value
+
+    def _cone_target(self, nx: int, ny: int) -> moderngl.Framebuffer:
+        # Kept, not released, as the probe's: x start distance, y the pre-pass's DE evaluations.
+        key = ("cone", nx, ny)
+        if key not in self._targets:
+            texture = self.ctx.texture((nx, ny), 2, dtype="f4")
+            texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
+            self._targets[key] = self.ctx.framebuffer(color_attachments=[texture])
+        return self._targets[key]
+
+    def cone_starts(self, scene: Scene, width: int, height: int) -> np.ndarray:
+        """The cone pre-pass of the whole image, by block (cone.blocks; row 0 the bottom blocks, as GL
+        counts): [..., 0] the start distance (1e30 where the block misses), [..., 1] its DE evaluations."""
+        k = cone.block_size(scene)
+        if not k:
+            raise ValueError("the scene has no cone pre-pass ([quality] cone = 0, or a march_step effect)")
+        self._cone_drawn = None  # this one, whole
+        target, _ = self._cone_texture(scene, width, height, (0, 0), (width, height), k)
+        _, _, nx, ny = cone.blocks(0, 0, width, height, k)
+        raw = target.read(viewport=(0, 0, nx, ny), components=2, dtype="f4")
+        return np.frombuffer(raw, np.float32).reshape(ny, nx, 2).copy()
 
     def _sample_scenes(self, scene: Scene, samples: int,
                        sample_scene: Callable[[int], Scene] | None) -> list[Scene]:

@@ -35,6 +35,8 @@ CAMERA = Unit("section", "camera", "<engine>", "Where the eye is and what it loo
 # Quality knobs that are renderer passes, not shader code.
 RENDER_SETTINGS = (
     Param("aa", "int", 1, 1, 256, help="Jittered samples per pixel, averaged"),
+    Param("cone", "int", 0, 0, 32, help="Block side K of the cone pre-pass that gives each ray a start "
+          "distance (0: off; headless renders only, docs/cone.md)"),
 )
 
 

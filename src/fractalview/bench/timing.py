@@ -15,6 +15,7 @@ def draw_frame(renderer: Renderer, scene: Scene, width: int, height: int, tile: 
                entry: str = "core/main.glsl") -> None:
     """Every tile of one frame, no read-back (that is I/O, not rendering)."""
     target = renderer.target(min(tile, width), min(tile, height))
+    renderer.prepare(scene, width, height, (0, 0, width, height))  # the cone pre-pass, as render() draws it
     for region in _tiles(width, height, tile):
         renderer.draw(scene, width, height, region, target, entry=entry)
     renderer.ctx.finish()
