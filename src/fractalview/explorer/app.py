@@ -10,7 +10,6 @@ import math
 import os
 import signal
 import time
-from dataclasses import dataclass
 from pathlib import Path
 
 import OpenGL
@@ -34,24 +33,8 @@ from .panel import Panel  # noqa: E402
 from .settings import Settings  # noqa: E402
 from .surface import closest_approach, distance_function  # noqa: E402
 from .timeline import Timeline  # noqa: E402
-from .viewer import Viewer  # noqa: E402
+from .viewer import Stats, Viewer  # noqa: E402
 from .undo import UndoStack  # noqa: E402
-
-
-@dataclass
-class Stats:
-    frame_ms: float = 0.0  # whole frame: input, panel, fractal, present, swap
-    render_ms: float = 0.0  # the fractal's draws alone
-
-    @property
-    def overhead_s(self) -> float:
-        """What a frame costs besides the fractal: the panel, composing, swapping."""
-        return max(0.0, self.frame_ms - self.render_ms) / 1000.0
-
-    def update(self, frame_s: float, render_s: float) -> None:
-        w = 0.2 if self.frame_ms else 1.0
-        self.frame_ms += w * (1000.0 * frame_s - self.frame_ms)
-        self.render_ms += w * (1000.0 * render_s - self.render_ms)
 
 
 class App(Actions):

@@ -58,6 +58,7 @@ class GLView:
         self.preview_size = (1, 1)
         self._buffers: list = []
         self._tile_fbo = None
+        self._warm_fbos: list | None = None  # 1x1 targets of each kind, for warm()
         self._tile_size = (0, 0)
         self._accum_empty = True
         self._dirty: list[int] | None = None  # x0, y0, x1, y1 (GL, from the bottom) to recompose
@@ -176,6 +177,24 @@ class GLView:
         self.draw_scratch(pair, scene, image, region, jitter)
         raw = np.frombuffer(self._tile_fbo.read(viewport=(0, 0, w, h), components=4, dtype="f4"), np.float32)
         return raw.reshape(h, w, 4)[::-1, :, :3]
+
+    def warm(self, pair, scene: Scene) -> None:
+        """Draw a pixel with the program into each kind of target the view draws to (8-bit previews,
+        blended float accumulation, plain float scratch): llvmpipe compiles a program again for each
+        target format and blend state, so a program warmed on one still pays the JIT on the others."""
+        if self._warm_fbos is None:
+            self._warm_fbos = [self.ctx.framebuffer(color_attachments=[self.ctx.texture((1, 1), 4)]),
+                               self.ctx.framebuffer(color_attachments=[self.ctx.texture((1, 1), 4, dtype="f4")])]
+        eight, floats = self._warm_fbos
+        for fbo, blend in ((eight, False), (floats, True), (floats, False)):
+            if blend:
+                self.ctx.enable(moderngl.BLEND)
+                self.ctx.blend_func = moderngl.ONE, moderngl.ONE
+                self.ctx.blend_equation = moderngl.FUNC_ADD
+            try:
+                self.draw(pair, scene, (1, 1), (0, 0, 1, 1), fbo, (0, 0))
+            finally:
+                self.ctx.disable(moderngl.BLEND)
 
     def draw_scratch(self, pair, scene: Scene, image: tuple[int, int], region, jitter=(0.0, 0.0)) -> None:
         """Draw a region into a scratch framebuffer (timing effects, or before reading it back)."""

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 import time
+from dataclasses import dataclass
 from typing import Callable
 
 import moderngl
@@ -28,7 +29,23 @@ from .programs import Programs
 from .progressive import Scheduler
 
 DRAFT = "draft"  # the quality preset previews are drawn with while the view moves
-PRECOMPILE_AFTER_S = 1.0  # idle this long (converged, costs measured): compile the neighbours, one a frame
+PRECOMPILE_AFTER_S = 2.0  # idle this long (converged, costs measured): compile the neighbours, one a frame
+
+
+@dataclass
+class Stats:
+    frame_ms: float = 0.0  # whole frame: input, panel, fractal, present, swap
+    render_ms: float = 0.0  # the fractal's draws alone
+
+    @property
+    def overhead_s(self) -> float:
+        """What a frame costs besides the fractal: the panel, composing, swapping."""
+        return max(0.0, self.frame_ms - self.render_ms) / 1000.0
+
+    def update(self, frame_s: float, render_s: float) -> None:
+        w = 0.2 if self.frame_ms else 1.0
+        self.frame_ms += w * (1000.0 * frame_s - self.frame_ms)
+        self.render_ms += w * (1000.0 * render_s - self.render_ms)
 
 
 class Viewer:
@@ -122,8 +139,9 @@ class Viewer:
 
     def _precompile_neighbour(self, scene: Scene) -> float:
         """In an idle frame, compile one of the scene's neighbours (each effect toggled) and draw a pixel
-        with it, so that the JIT is paid before the user toggles that effect: a toggle then shows at once.
-        Programs stay cached for the session (Renderer keeps them by source)."""
+        with it into each kind of target, so that the JIT is paid before the user toggles that effect: a
+        toggle then shows at once. Programs stay cached for the session (Renderer keeps them by source).
+        With Mesa's cache cold such a frame takes 250-500 ms here, so it waits for 2 s of idleness."""
         self._warm.add(structure_key(scene))
         for name in catalog.effects():
             try:
@@ -139,7 +157,7 @@ class Viewer:
                 pair = self.renderer.program(neighbour)
             except ShaderError:
                 return time.perf_counter() - t
-            self.view.draw_scratch(pair, neighbour, (1, 1), (0, 0, 1, 1))
+            self.view.warm(pair, neighbour)
             self.ctx.finish()
             return time.perf_counter() - t
         return 0.0
