@@ -32,6 +32,7 @@ bench: $(STAMP)
 	$(BIN)/fractalview bench accuracy
 	$(BIN)/fractalview bench mesh
 	$(BIN)/fractalview bench animation
+	$(BIN)/fractalview bench farm
 	$(BIN)/fractalview bench zoom
 
 # Every scene in scenes/ rendered into docs/gallery/ (shown in the README)

@@ -344,17 +344,20 @@ def _bench(argv: list[str]) -> int:
     from .scene import SceneError
 
     parser = argparse.ArgumentParser(prog="fractalview bench", description="Measure what quality costs.")
-    parser.add_argument("which", choices=["scenes", "objects", "effects", "accuracy", "zoom", "mesh", "animation"],
+    parser.add_argument("which", choices=["scenes", "objects", "effects", "accuracy", "zoom", "mesh", "animation",
+                                          "farm"],
                         help="scenes: every scene's render time; objects: each scene of objects and what each "
                              "object costs; effects: each effect alone against the bare scene; accuracy: every quality knob "
                              "swept against a converged reference; zoom: float against double in a deep zoom; "
                              "mesh: the ray-marched Menger sponge against a triangle mesh of it; animation: "
                              "frames per second of animate into a video, per animated scene and quality preset, and "
-                             "what motion blur costs")
+                             "what motion blur costs; farm: frames per minute in-process and on 1 and 2 local "
+                             "Dask workers, the farm's overheads, and a model of scaling to N machines")
     parser.add_argument("--fractal", action="append", help="only this fractal (repeatable)")
     parser.add_argument("--size", type=_size, default=None, metavar="WxH",
-                        help="default 1280x720 (scenes), 640x360 (effects, mesh, animation), 320x180 (accuracy)")
-    parser.add_argument("--runs", type=_positive, default=None, help="timed frames per variant, median (default 5); animation: rounds (default 3)")
+                        help="default 1280x720 (scenes), 640x360 (effects, mesh, animation), 320x180 (accuracy, farm)")
+    parser.add_argument("--runs", type=_positive, default=None, help="timed frames per variant, median (default 5); animation: rounds (default 3); "
+                             "farm: rounds (default 9)")
     parser.add_argument("--full", action="store_true", help="accuracy: a wider sweep (takes longer)")
     parser.add_argument("--out", type=Path, default=Path("docs"), help="folder for the report (default docs/)")
     parser.add_argument("--baseline", type=Path, metavar="DIR",
@@ -383,6 +386,10 @@ def _bench(argv: list[str]) -> int:
         from .bench import animation
 
         return animation.run(args.out, *(args.size or (640, 360)), rounds=args.runs or 3)
+    if args.which == "farm":
+        from .bench import farm
+
+        return farm.run(args.out, *(args.size or (320, 180)), rounds=args.runs or farm.ROUNDS)
     if args.which == "zoom":
         from .bench import deep_zoom
 
