@@ -250,3 +250,17 @@ def test_a_worker_with_other_shaders_refuses_the_task():
     assert render_pixels(text, 8, 6, None, None, shader_key(scene)).shape == (6, 8, 3)
     with pytest.raises(OtherShaders, match="same fractalview"):
         render_pixels(text, 8, 6, None, None, "0123456789abcdef")
+
+
+def test_each_run_gets_its_own_results_never_a_held_one_from_before(farm):
+    """Dask hands back a held future for a key it knows: runs one after another on one client must not
+    share keys (with keys made from id() of a list, 8 of 60 such runs got the last run's result)."""
+    import operator
+
+    from fractalview.farm.stream import in_order
+
+    held = []
+    for run_number in range(40):
+        results = list(in_order(farm, [(0, operator.mul, (run_number, 3))], window=2))
+        held.append(results)
+        assert results == [(0, run_number * 3)]

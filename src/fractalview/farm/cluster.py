@@ -53,7 +53,7 @@ def client(workers: int | None = None, scheduler: str | None = None) -> Iterator
     with warnings.catch_warnings():  # its HTTP server moves on from a port in use: nothing to tell the user
         warnings.filterwarnings("ignore", message="Port .* is already in use")
         cluster = dask.LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                    dashboard_address=None, silence_logs=logging.ERROR)
+                                    dashboard_address=None, silence_logs=logging.CRITICAL)  # we report failures
     try:
         with dask.Client(cluster) as made:
             yield made
