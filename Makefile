@@ -33,6 +33,8 @@ bench: $(STAMP)
 	$(BIN)/fractalview bench mesh
 	$(BIN)/fractalview bench animation
 	$(BIN)/fractalview bench farm
+	$(BIN)/fractalview bench explorer
+	$(BIN)/fractalview bench startup
 	$(BIN)/fractalview bench zoom
 
 # Every scene in scenes/ rendered into docs/gallery/ (shown in the README)

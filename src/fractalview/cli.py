@@ -345,15 +345,20 @@ def _bench(argv: list[str]) -> int:
 
     parser = argparse.ArgumentParser(prog="fractalview bench", description="Measure what quality costs.")
     parser.add_argument("which", choices=["scenes", "objects", "effects", "accuracy", "zoom", "mesh", "animation",
-                                          "farm"],
+                                          "farm", "explorer", "startup"],
                         help="scenes: every scene's render time; objects: each scene of objects and what each "
                              "object costs; effects: each effect alone against the bare scene; accuracy: every quality knob "
                              "swept against a converged reference; zoom: float against double in a deep zoom; "
                              "mesh: the ray-marched Menger sponge against a triangle mesh of it; animation: "
                              "frames per second of animate into a video, per animated scene and quality preset, and "
                              "what motion blur costs; farm: frames per minute in-process and on 1 and 2 local "
-                             "Dask workers, the farm's overheads, and a model of scaling to N machines")
+                             "Dask workers, the farm's overheads, and a model of scaling to N machines; explorer: "
+                             "scripted sessions (open, fly, orbit, drag, toggle, next scene) replayed through the "
+                             "explorer's own drawing offscreen (--scene NAME, or all); startup: a whole "
+                             "fractalview render against its draw")
     parser.add_argument("--fractal", action="append", help="only this fractal (repeatable)")
+    parser.add_argument("--scene", action="append", help="explorer: this scene of scenes/ (repeatable; all: every "
+                        "still scene; default mandelbulb, menger, a hybrid and a scene of objects)")
     parser.add_argument("--size", type=_size, default=None, metavar="WxH",
                         help="default 1280x720 (scenes), 640x360 (effects, mesh, animation), 320x180 (accuracy, farm)")
     parser.add_argument("--runs", type=_positive, default=None, help="timed frames per variant, median (default 5); animation: rounds (default 3); "
@@ -366,6 +371,10 @@ def _bench(argv: list[str]) -> int:
     args = parser.parse_args(argv)
     if args.baseline is not None and not (args.baseline / "core" / "main.glsl").is_file():
         raise SceneError(f"--baseline: {args.baseline} is not a shaders/ folder (no core/main.glsl in it)")
+    if args.which == "explorer":
+        from .bench import explorer
+
+        return explorer.run(args.out, *(args.size or (1280, 720)), runs=args.runs or 1, scenes=args.scene)
     unknown = [f for f in args.fractal or [] if f not in catalog.fractals()]
     if unknown:
         raise SceneError(f"--fractal: unknown fractal {unknown[0]!r} (known: {', '.join(catalog.fractals())})")
@@ -390,6 +399,10 @@ def _bench(argv: list[str]) -> int:
         from .bench import farm
 
         return farm.run(args.out, *(args.size or (320, 180)), rounds=args.runs or farm.ROUNDS)
+    if args.which == "startup":
+        from .bench import startup
+
+        return startup.run(args.out, args.runs or startup.RUNS)
     if args.which == "zoom":
         from .bench import deep_zoom
 
