@@ -253,6 +253,9 @@ class Session:
     def close(self) -> None:
         if self.viewer is not None:
             self.viewer.view.resize((1, 1))  # gives back its window-sized buffers (GLView has no release)
+            # Mesa leaves GL_INVALID_OPERATION behind when a bound framebuffer is released: bind one the
+            # renderer keeps for good before the screen goes
+            self.viewer.renderer.target(1, 1).use()
         self.screen.color_attachments[0].release()
         self.screen.release()
 
