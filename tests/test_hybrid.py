@@ -326,7 +326,7 @@ def test_the_panel_shows_each_slots_range_and_parameters():
         panel = Panel()
         imgui.new_frame()
         imgui.begin("panel")
-        panel._hybrid(SimpleNamespace(scene=scene_from_toml(CHAIN, "chain.toml")), [])
+        panel._hybrid(SimpleNamespace(shown=scene_from_toml(CHAIN, "chain.toml")), [])
         imgui.end()
         imgui.end_frame()
     finally:
