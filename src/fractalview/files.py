@@ -11,11 +11,9 @@ renaming after would let a second writer, or a file made by another program in b
 from __future__ import annotations
 
 import contextlib
-import ctypes
 import errno
 import functools
 import os
-import secrets
 import stat
 from pathlib import Path
 from typing import Iterator
@@ -110,7 +108,7 @@ def _create_temporary(path: Path, folder: Path) -> tuple[int, Path]:
 
     Mode 0o666 lets the umask decide, as for any new file; the name matches .*.tmp, how leftovers are found."""
     for _ in range(100):
-        tmp = folder / f".{path.name[:TMP_STEM]}.{secrets.token_hex(4)}.tmp"
+        tmp = folder / f".{path.name[:TMP_STEM]}.{os.urandom(4).hex()}.tmp"
         try:
             return os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_CLOEXEC, 0o666), tmp
         except FileExistsError:
@@ -149,6 +147,8 @@ def _rename_noreplace(tmp: Path, path: Path) -> None:
         raise _cannot_refuse(path)
     if renameat2(AT_FDCWD, os.fsencode(tmp), AT_FDCWD, os.fsencode(path), RENAME_NOREPLACE) == 0:
         return
+    import ctypes
+
     err = ctypes.get_errno()
     if err == errno.EEXIST:
         raise _exists(path)
@@ -159,7 +159,10 @@ def _rename_noreplace(tmp: Path, path: Path) -> None:
 
 @functools.cache
 def _renameat2():
-    """libc's renameat2 (Linux, glibc 2.28 or later), or None."""
+    """libc's renameat2 (Linux, glibc 2.28 or later), or None. ctypes is imported here, on the rare
+    filesystem without hard links, not by every command's start."""
+    import ctypes
+
     try:
         func = ctypes.CDLL(None, use_errno=True).renameat2
     except (OSError, AttributeError, TypeError):
