@@ -664,3 +664,35 @@ def test_an_idle_viewer_compiles_the_programs_one_effect_toggle_away(renderer):
     for neighbour in neighbours:
         assert viewer.programs.get(neighbour) is not None
     assert renderer.compilations == compiled  # every toggle's program was there already
+
+
+def test_anti_aliasing_passes_plan_by_what_each_tile_took_and_hold_the_budget():
+    """A dear centre (ten times the cost per pixel of the rest): the first pass learns each tile's time,
+    the next ones cut the dear tiles and stop a frame before a tile that would not fit."""
+    scheduler = Scheduler(budget_s=0.05, settle_s=0.0, min_tile=16)
+    size = (640, 360)
+
+    def took(job):
+        x, y, w, h = job.region
+        dear = max(0, min(x + w, 400) - max(x, 240)) * max(0, min(y + h, 260) - max(y, 100))
+        return (job.pixels - dear) * 2e-7 + dear * 2e-6
+
+    frames = []
+    now = 0.0
+    for _ in range(2000):
+        scheduler.begin_frame(now, size, now == 0.0, 4)
+        spent, jobs = 0.0, []
+        while (job := scheduler.next_job(spent)) is not None:
+            seconds = job.pixels * 1e-9 if job.kind == "preview" else took(job)
+            scheduler.finished(job, seconds)
+            spent += seconds
+            jobs.append(job)
+        frames.append((scheduler.status.sample, spent, jobs))
+        now += 0.1
+        if scheduler.phase == CONVERGED:
+            break
+    assert scheduler.phase == CONVERGED
+    later = [(spent, jobs) for sample, spent, jobs in frames if sample >= 1 and jobs]
+    assert later
+    over = [spent for spent, jobs in later if spent > 0.05 * 1.05 and len(jobs) > 1]
+    assert not over, over  # several tiles packed past the budget: a tile's expected time was too low

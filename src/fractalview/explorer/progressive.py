@@ -7,6 +7,12 @@ Once the scene has been still for `settle_s`, the full-resolution image is drawn
 frame as fit the budget (always at least one), centre first; then further passes with sub-pixel jitter
 are accumulated for anti-aliasing until `samples` passes are in: converged. On a fast GPU the preview is
 full size, a tile is the whole image and several passes fit one frame, so the view converges at once.
+
+A pass after the first draws the tiles of the pass before, whose times it knows: a tile is expected to
+cost what it cost then (jitter barely changes a ray's work), and one that took more than a third of the
+budget is cut in four. The running estimate alone would not do: it decays over the cheap outer tiles and
+then meets the dear centre again, frame after frame over budget (the hybrid close up: 130-230 ms tiles
+against a 66 ms budget).
 """
 
 from __future__ import annotations
@@ -111,6 +117,8 @@ class Scheduler:
         self._sample = 0
         self._tiles: list[Region] = []
         self._tiles_total = 0
+        self._pass: list[Region] = []  # the tiles of the pass being drawn, in order
+        self._took: dict[Region, float] = {}  # seconds each tile of the last passes took
         self._restart_pending = False
         self.resolution = (0, 0)
         self.accumulated = 0  # complete full-resolution passes in the accumulation
@@ -154,14 +162,21 @@ class Scheduler:
                 return None
             self._start_pass(self._sample + 1, restart=False)
         region = self._tiles[0]
-        if spent_s > 0.0 and spent_s + self.cost.high * region[2] * region[3] > self.budget_s:
+        if spent_s > 0.0 and spent_s + self.expected(region) > self.budget_s:
             return None
         self._tiles.pop(0)
         restart, self._restart_pending = self._restart_pending, False
         return Job("tile", self.size, region, self._sample, jitter(self._sample), restart)
 
+    def expected(self, region: Region) -> float:
+        """Seconds a tile is expected to take: what it took in the last pass, else the running estimate."""
+        took = self._took.get(region)
+        return took if took is not None else self.cost.high * region[2] * region[3]
+
     def finished(self, job: Job, seconds: float) -> None:
         (self.preview_cost if job.kind == "preview" else self.cost).record(job.pixels, seconds)
+        if job.kind == "tile":
+            self._took[job.region] = seconds
         self.resolution = job.image
         if job.kind == "tile" and job.restart:
             self.accumulated = 0
@@ -215,14 +230,41 @@ class Scheduler:
         self.cost.seed(self.preview_cost)
         self._sample = sample
         self.phase = REFINING if sample == 0 else ANTIALIASING
-        self._tiles = plan_tiles(self.size, self.tile_side())
+        if sample == 0 or not self._pass:
+            self._took = {}
+            self._pass = plan_tiles(self.size, self.tile_side())
+        else:
+            self._pass = self._split(self._pass)
+        self._tiles = list(self._pass)
         self._tiles_total = len(self._tiles)
         self._restart_pending = self._restart_pending or restart
+
+
+    def _split(self, tiles: list[Region]) -> list[Region]:
+        """The last pass's tiles again, each that took over a third of the budget cut in four (each
+        expected to take what the whole took, until it is drawn: a bound, not a guess), centre first."""
+        out: list[Region] = []
+        for tile in tiles:
+            x, y, w, h = tile
+            took = self._took.get(tile)
+            if took is None or took <= self.budget_s / 3.0 or max(w, h) < 2 * self.min_tile:
+                out.append(tile)
+                continue
+            hw, hh = (w + 1) // 2, (h + 1) // 2
+            for part in ((x, y, hw, hh), (x + hw, y, w - hw, hh), (x, y + hh, hw, h - hh), (x + hw, y + hh, w - hw, h - hh)):
+                if part[2] > 0 and part[3] > 0:
+                    self._took[part] = took  # at most the whole's: the dear part may be all in one
+                    out.append(part)
+        return _centre_first(self.size, out)
 
 
 def plan_tiles(size: tuple[int, int], side: int) -> list[Region]:
     """Tiles of at most side x side covering the image, ordered from the centre outwards."""
     w, h = size
     tiles = [(x, y, min(side, w - x), min(side, h - y)) for y in range(0, h, side) for x in range(0, w, side)]
-    cx, cy = w / 2.0, h / 2.0
+    return _centre_first(size, tiles)
+
+
+def _centre_first(size: tuple[int, int], tiles: list[Region]) -> list[Region]:
+    cx, cy = size[0] / 2.0, size[1] / 2.0
     return sorted(tiles, key=lambda t: (t[0] + t[2] / 2.0 - cx) ** 2 + (t[1] + t[3] / 2.0 - cy) ** 2)
