@@ -99,10 +99,10 @@ def test_blurred_samples_each_get_their_own(renderer):
     assert np.abs(with_cone.color - without.color).mean() < 0.01
 
 
-def test_off_and_in_the_explorer_the_program_is_the_one_of_before():
+def test_off_the_program_is_the_one_of_before_and_cone_is_no_part_of_the_structure():
     scene = scene_of("mandelbulb")
     before = fragment_source(scene)
-    assert fragment_source(scene.edited("quality", "cone", K)).key == before.key  # the explorer's program
+    assert fragment_source(scene.edited("quality", "cone", K)).key == before.key  # a pass, asked for apart
     assert "cone" not in before.text and "shaders/core/cone.glsl" not in before.composed.files
     on = fragment_source(scene, passes=(cone.DEFINE,))
     assert "cone_start()" in on.text and on.key != before.key

@@ -529,13 +529,15 @@ def test_programs_keep_the_last_good_one_when_a_shader_breaks(renderer, monkeypa
     assert programs.get(scene) is not None and programs.error == ""
 
 
-def test_tiles_accumulated_in_place_match_a_render(renderer):
+@pytest.mark.parametrize("cone_k", [0, 8])
+def test_tiles_accumulated_in_place_match_a_render(renderer, cone_k):
     """What the window accumulates (tiles drawn at their place, added with blending, divided by the
-    sample count) is what Renderer.render gives for the same scene and samples."""
+    sample count) is what Renderer.render gives for the same scene and samples, with the cone pre-pass
+    drawn before each tile (unblended) where the scene asks for it."""
     from fractalview.explorer.gl_view import GLView
     from fractalview.explorer.programs import Programs
 
-    scene = scene_of("mandelbulb").edited("quality", "aa", 2)
+    scene = scene_of("mandelbulb").edited("quality", "aa", 2).edited("quality", "cone", cone_k)
     size = (48, 30)
     view = GLView(renderer.ctx, renderer)
     view.resize(size)
@@ -553,6 +555,8 @@ def test_tiles_accumulated_in_place_match_a_render(renderer):
                 assert job.kind == "tile" and job.region != (0, 0, *size)
                 scheduler.cost.record(1, 1.0)
     assert scheduler.status.phase == CONVERGED
+    if cone_k:  # the view drew the tiles' pre-pass itself (the image alone hardly tells: equal error)
+        assert renderer._cone_drawn is not None and renderer._cone_drawn[0][1] == scene
     expected = renderer.render(scene, *size).color
     assert np.abs(view.read_accumulation() - expected).max() < 1e-4
     shot = view.draw_offscreen(pair, scene, size, (8, 4, 20, 10), _jitter(0))

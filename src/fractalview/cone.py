@@ -2,8 +2,8 @@
 needs. The pre-pass (shaders/core/cone_main.glsl) marches one cone per K x K block of pixels and hands
 every ray of the block a start distance; the main pass, compiled with DEFINE, starts there.
 
-Only headless renders draw it (Renderer.draw): the explorer composes its programs without DEFINE, so a
-scene asking for the pre-pass draws there as it always did."""
+Renderer.draw draws it before a region's main pass; the explorer's view (explorer/gl_view.py) before each
+preview, tile and scratch draw, through Renderer.cone_pass, with programs asked for with passes(scene)."""
 
 from __future__ import annotations
 
@@ -21,6 +21,11 @@ def block_size(scene) -> int:
     if k and any("march_step" in effect_stages(catalog.effects()[name]) for name in scene.effects):
         return 0
     return k
+
+
+def passes(scene) -> tuple[str, ...]:
+    """The #defines of the renderer's passes the scene's main program reads (Renderer.program's passes)."""
+    return (DEFINE,) if block_size(scene) else ()
 
 
 def blocks(x: int, y: int, w: int, h: int, k: int) -> tuple[int, int, int, int]:

@@ -89,11 +89,11 @@ class Renderer:
         into the lower-left corner of `target`. A scene with [quality] cone gets the cone pre-pass first
         (for this region's blocks; drawn once for the samples of one region)."""
         k = cone.block_size(scene) if entry == "core/main.glsl" else 0
-        program, vao = self.program(scene, entry, (cone.DEFINE,) if k else ())
+        program, vao = self.program(scene, entry, cone.passes(scene) if k else ())
         x, y, w, h = region
         origin = (x, height - y - h)  # GL counts from the lower left
         if k:
-            self._cone_pass(scene, width, height, origin, (w, h), k, program)
+            self.cone_pass(scene, width, height, origin, (w, h), program)
         self.set_uniforms(program, scene, width, height)
         program["u_tile_origin"].value = (float(origin[0]), float(origin[1]))
         jitter_uniform = program.get("u_jitter", None)
@@ -188,9 +188,13 @@ class Renderer:
         self._cone_drawn = (inputs, (bx, by, nx, ny))
         return target, (bx, by)
 
-    def _cone_pass(self, scene: Scene, width: int, height: int, origin: tuple[int, int], size: tuple[int, int],
-                   k: int, program: moderngl.Program) -> None:
-        """Bind the pre-pass texture holding this draw's blocks for `program`, the main pass."""
+    def cone_pass(self, scene: Scene, width: int, height: int, origin: tuple[int, int], size: tuple[int, int],
+                  program: moderngl.Program) -> None:
+        """Draw (or reuse) the cone pre-pass of a draw's blocks and bind it for `program`, the main pass
+        (compiled with cone.passes(scene)); origin: the draw's lower-left pixel in the whole image. It
+        leaves another framebuffer bound and blending as it was: call it before binding the target and
+        before enabling blending (the explorer's accumulation blends)."""
+        k = cone.block_size(scene)
         target, first = self._cone_texture(scene, width, height, origin, size, k)
         target.color_attachments[0].use(CONE_UNIT)
         for name, value in (("u_cone_start", CONE_UNIT), ("u_cone_block", k), ("u_cone_origin", first)):

@@ -94,12 +94,16 @@ class GLView:
     # --- drawing ------------------------------------------------------------------------------------
 
     def draw(self, pair, scene: Scene, image: tuple[int, int], region: tuple[int, int, int, int],
-             fbo: moderngl.Framebuffer, at: tuple[int, int], jitter=(0.0, 0.0)) -> None:
+             fbo: moderngl.Framebuffer, at: tuple[int, int], jitter=(0.0, 0.0), blend: bool = False) -> None:
         """Draw `region` (y from the top) of an image of size `image`, its lower-left corner landing
-        at pixel `at` of `fbo`."""
+        at pixel `at` of `fbo`, added to what is there when `blend`. A program compiled to read the cone
+        pre-pass (Programs asks for it where the scene has [quality] cone) gets it drawn first, unblended,
+        into the renderer's own target."""
         program, vao = pair
         width, height = image
         x, y, w, h = region
+        if program.get("u_cone_start", None) is not None:  # compiled to read a pre-pass: it gets one
+            self.renderer.cone_pass(scene, width, height, (x, height - y - h), (w, h), program)
         self.renderer.set_uniforms(program, scene, width, height)
         fbo.use()
         self.ctx.viewport = (at[0], at[1], w, h)
@@ -107,7 +111,15 @@ class GLView:
         uniform = program.get("u_jitter", None)
         if uniform is not None:
             uniform.value = tuple(jitter)
-        vao.render(moderngl.TRIANGLES, vertices=3)
+        if blend:
+            self.ctx.enable(moderngl.BLEND)
+            self.ctx.blend_func = moderngl.ONE, moderngl.ONE
+            self.ctx.blend_equation = moderngl.FUNC_ADD
+        try:
+            vao.render(moderngl.TRIANGLES, vertices=3)
+        finally:
+            if blend:
+                self.ctx.disable(moderngl.BLEND)
 
     def run(self, job: Job, pair, scene: Scene) -> None:
         """Carry out one scheduler job."""
@@ -123,13 +135,8 @@ class GLView:
             self.discard_accumulation()
         self._accum_empty = False
         x, y, w, h = job.region
-        self.ctx.enable(moderngl.BLEND)
-        self.ctx.blend_func = moderngl.ONE, moderngl.ONE
-        self.ctx.blend_equation = moderngl.FUNC_ADD
-        try:
-            self.draw(pair, scene, job.image, job.region, self.accum_fbo, (x, self.size[1] - y - h), job.jitter)
-        finally:
-            self.ctx.disable(moderngl.BLEND)
+        self.draw(pair, scene, job.image, job.region, self.accum_fbo, (x, self.size[1] - y - h), job.jitter,
+                  blend=True)
         self._touch(x, self.size[1] - y - h, x + w, self.size[1] - y)
 
     def _touch(self, x0: int, y0: int, x1: int, y1: int) -> None:
@@ -187,14 +194,7 @@ class GLView:
                                self.ctx.framebuffer(color_attachments=[self.ctx.texture((1, 1), 4, dtype="f4")])]
         eight, floats = self._warm_fbos
         for fbo, blend in ((eight, False), (floats, True), (floats, False)):
-            if blend:
-                self.ctx.enable(moderngl.BLEND)
-                self.ctx.blend_func = moderngl.ONE, moderngl.ONE
-                self.ctx.blend_equation = moderngl.FUNC_ADD
-            try:
-                self.draw(pair, scene, (1, 1), (0, 0, 1, 1), fbo, (0, 0))
-            finally:
-                self.ctx.disable(moderngl.BLEND)
+            self.draw(pair, scene, (1, 1), (0, 0, 1, 1), fbo, (0, 0), blend=blend)
 
     def draw_scratch(self, pair, scene: Scene, image: tuple[int, int], region, jitter=(0.0, 0.0)) -> None:
         """Draw a region into a scratch framebuffer (timing effects, or before reading it back)."""

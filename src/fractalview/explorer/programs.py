@@ -8,6 +8,7 @@ that fails is remembered, not retried every frame.
 
 from __future__ import annotations
 
+from .. import cone
 from ..preprocessor import PreprocessError
 from ..renderer import Renderer
 from ..scene import Scene
@@ -31,11 +32,11 @@ class Programs:
 
     def get(self, scene: Scene):
         """(program, vao) for the scene, or the last good pair (None before any) if it does not compile."""
-        key = (self.generation, *structure_key(scene))
+        key = (self.generation, *structure_key(scene), cone.passes(scene))
         found = self._known.get(key)
         if found is None:
             try:
-                found = self.renderer.program(scene)
+                found = self.renderer.program(scene, passes=cone.passes(scene))
             except (ShaderError, PreprocessError, FileNotFoundError) as exc:
                 found = str(exc) or type(exc).__name__
             self._known[key] = found
@@ -49,6 +50,6 @@ class Programs:
     def fresh(self, scene: Scene) -> bool:
         """True if the scene's program was not used for the previous frame (so its first draw pays
         the shader JIT and should not be taken as a timing)."""
-        key = (self.generation, *structure_key(scene))
+        key = (self.generation, *structure_key(scene), cone.passes(scene))
         fresh, self._last_key = key != self._last_key, key
         return fresh

@@ -21,7 +21,7 @@ import moderngl
 from ..presets import presets, with_preset
 from ..renderer import Renderer
 from ..scene import Scene, SceneError
-from .. import catalog
+from .. import catalog, cone
 from ..shader_build import ShaderError, structural_defines, structure_key
 from .effect_costs import EffectCosts
 from .gl_view import GLView
@@ -97,7 +97,7 @@ class Viewer:
                 spent += self._measure_effects(scene, size, spent)
                 if not self.effect_costs.measuring and now - self._changed_at >= PRECOMPILE_AFTER_S:
                     spent += self._precompile_neighbour(scene)
-        except (KeyError, moderngl.Error) as exc:
+        except (KeyError, moderngl.Error, ShaderError) as exc:  # ShaderError: a pre-pass after a bad edit
             self.problem = f"cannot draw: {exc}"
         return spent, jobs
 
@@ -117,7 +117,8 @@ class Viewer:
                 candidate = with_preset(scene, DRAFT)
             except SceneError:
                 candidate = scene
-            if structural_defines(candidate) == structural_defines(scene):
+            if structural_defines(candidate) == structural_defines(scene) and \
+                    cone.passes(candidate) == cone.passes(scene):  # the same program, passes and all
                 draft = candidate
         self._draft_of = (scene, draft)
         return draft
@@ -154,7 +155,7 @@ class Viewer:
             self._warm.add(key)
             t = time.perf_counter()
             try:
-                pair = self.renderer.program(neighbour)
+                pair = self.renderer.program(neighbour, passes=cone.passes(neighbour))
             except ShaderError:
                 return time.perf_counter() - t
             self.view.warm(pair, neighbour)
@@ -173,7 +174,7 @@ class Viewer:
             if used > 0.0 and spent + used + cost.high * m.pixels > self.scheduler.budget_s:
                 break
             try:
-                pair = self.renderer.program(m.scene)
+                pair = self.renderer.program(m.scene, passes=cone.passes(m.scene))
             except ShaderError:  # (cannot happen for a scene that compiled, less one effect)
                 self.effect_costs.record(m, math.nan)
                 continue
