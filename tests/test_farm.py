@@ -218,9 +218,9 @@ def test_ctrl_c_leaves_valid_frames_that_a_rerun_keeps(tmp_path):
     child.send_signal(signal.SIGINT)
     _, stderr = child.communicate(timeout=120)
     assert child.returncode == 130, stderr
-    assert "Traceback" not in stderr
+    assert "Traceback" not in stderr, stderr
     written = sorted(out.glob("frame_*.png"))
-    assert written and not [p for p in out.iterdir() if not p.name.startswith("frame_")]
+    assert written and not [p for p in out.iterdir() if not p.name.startswith("frame_")], sorted(out.iterdir())
     for path in written:  # each frame whole: its scene reads back
         assert fractalview.load_scene(path).animation is None
     total = fractalview.load_scene(ORBIT).animation.frame_count

@@ -58,7 +58,9 @@ def client(workers: int | None = None, scheduler: str | None = None) -> Iterator
         with dask.Client(cluster) as made:
             yield made
     finally:
-        cluster.close()
+        logging.getLogger("distributed").setLevel(logging.CRITICAL)  # a Ctrl-C's shutdown: ours to report
+        with contextlib.suppress(Exception):
+            cluster.close()
 
 
 def task_resources(client) -> dict[str, float] | None:
