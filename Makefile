@@ -35,6 +35,7 @@ bench: $(STAMP)
 	$(BIN)/fractalview bench farm
 	$(BIN)/fractalview bench explorer
 	$(BIN)/fractalview bench startup
+	$(BIN)/fractalview bench cone
 	$(BIN)/fractalview bench zoom
 
 # Every scene in scenes/ rendered into docs/gallery/ (shown in the README)

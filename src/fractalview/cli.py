@@ -345,7 +345,7 @@ def _bench(argv: list[str]) -> int:
 
     parser = argparse.ArgumentParser(prog="fractalview bench", description="Measure what quality costs.")
     parser.add_argument("which", choices=["scenes", "objects", "effects", "accuracy", "zoom", "mesh", "animation",
-                                          "farm", "explorer", "startup"],
+                                          "farm", "explorer", "startup", "cone"],
                         help="scenes: every scene's render time; objects: each scene of objects and what each "
                              "object costs; effects: each effect alone against the bare scene; accuracy: every quality knob "
                              "swept against a converged reference; zoom: float against double in a deep zoom; "
@@ -355,7 +355,8 @@ def _bench(argv: list[str]) -> int:
                              "Dask workers, the farm's overheads, and a model of scaling to N machines; explorer: "
                              "scripted sessions (open, fly, orbit, drag, toggle, next scene) replayed through the "
                              "explorer's own drawing offscreen (--scene NAME, or all); startup: a whole "
-                             "fractalview render against its draw")
+                             "fractalview render against its draw; cone: each still scene with and without the cone pre-pass, at "
+                             "equal error")
     parser.add_argument("--fractal", action="append", help="only this fractal (repeatable)")
     parser.add_argument("--scene", action="append", help="explorer: this scene of scenes/ (repeatable; all: every "
                         "still scene; default mandelbulb, menger, a hybrid and a scene of objects)")
@@ -399,6 +400,10 @@ def _bench(argv: list[str]) -> int:
         from .bench import farm
 
         return farm.run(args.out, *(args.size or (320, 180)), rounds=args.runs or farm.ROUNDS)
+    if args.which == "cone":
+        from .bench import cone
+
+        return cone.run(args.out, *(args.size or (1280, 720)), runs=args.runs or cone.RUNS, scenes=args.scene)
     if args.which == "startup":
         from .bench import startup
 
