@@ -627,9 +627,8 @@ def _report(rows, machine: str, size, runs: int) -> str:
         "budget / (budget - overhead) times as long, where draws dominate. `FRACTALVIEW_FRAME_LOG` writes the "
         "window's own figures per frame (frame_ms, render_ms, phase, resolution) to compare with.",
         "",
-        "Rerun: `.venv/bin/python -c \"from pathlib import Path; from fractalview.bench import explorer; "
-        "explorer.run(Path('docs'))\"` (arguments: width, height, runs, scenes: names of scenes/, or ['all'] for "
-        "every scene but the animated ones).",
+        "Rerun: `fractalview bench explorer` (`--size WxH`, `--runs N`, `--scene NAME` repeatable, or "
+        "`--scene all` for every scene but the animated ones).",
     ]
     return "\n".join(lines) + "\n"
 
