@@ -19,7 +19,9 @@ void main() {
         g_material = material_at(vec3(h.p));
         vec3 albedo = STAGE_SURFACE_COLOUR(g_material.base, h, n);
         vec3 l = sun_direction();
-        float visibility = STAGE_VISIBILITY(h.p, n, l, h.t);
+        // The sun lights only what faces it (shade(): visibility scales diffuse and specular, both 0
+        // there), so the visibility stage (shadow rays) runs only where it can change the pixel.
+        float visibility = dot(n, l) > 0.0 ? STAGE_VISIBILITY(h.p, n, l, h.t) : 1.0;
         stages.z = float(g_de_evals) - stages.x - stages.y;
         float occlusion = STAGE_OCCLUSION(h, n);
         stages.w = float(g_de_evals) - stages.x - stages.y - stages.z;
