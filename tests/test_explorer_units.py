@@ -688,6 +688,8 @@ def test_anti_aliasing_passes_plan_by_what_each_tile_took_and_hold_the_budget():
         spent, jobs = 0.0, []
         while (job := scheduler.next_job(spent)) is not None:
             seconds = job.pixels * 1e-9 if job.kind == "preview" else took(job)
+            if job.kind == "tile" and job.sample >= 1:  # what it took in the last pass, or its whole's
+                assert scheduler.expected(job.region) >= seconds * (1 - 1e-9), job
             scheduler.finished(job, seconds)
             spent += seconds
             jobs.append(job)

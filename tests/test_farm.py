@@ -259,8 +259,6 @@ def test_each_run_gets_its_own_results_never_a_held_one_from_before(farm):
 
     from fractalview.farm.stream import in_order
 
-    held = []
     for run_number in range(40):
         results = list(in_order(farm, [(0, operator.mul, (run_number, 3))], window=2))
-        held.append(results)
         assert results == [(0, run_number * 3)]

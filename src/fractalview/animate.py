@@ -274,7 +274,7 @@ def _pixels(job: Job, todo, client) -> Iterator[tuple[int, object, float, float]
             pixels = to_8bit(_render(job, scene, sample_scene))
             end = time.perf_counter()
             yield index, pixels, end - start, end - rendering
-    from .farm.cluster import task_resources, worker_count
+    from .farm.cluster import task_resources, window
     from .farm.stream import in_order
     from .farm.tasks import render_pixels, shader_key
     from .scene_io import scene_to_toml
@@ -286,9 +286,8 @@ def _pixels(job: Job, todo, client) -> Iterator[tuple[int, object, float, float]
             yield index, render_pixels, (scene_to_toml(scene), job.width, job.height, None, samples,
                                          shader_key(scene))
 
-    window = 2 * max(1, worker_count(client)) + 2  # the workers busy, a few frames in memory
     last = time.perf_counter()
-    for index, pixels in in_order(client, tasks(), window, task_resources(client)):
+    for index, pixels in in_order(client, tasks(), window(client), task_resources(client)):
         now = time.perf_counter()
         yield index, pixels, now - last, now - last
         last = now

@@ -121,20 +121,29 @@ def _object_declared(scene: Scene, section: str) -> tuple[tuple[Param, ...], boo
 
 def write(data: dict[str, Any], place: Place, value: Any) -> None:
     """Put a value into Scene.to_dict()'s data, at the place a resolved path names."""
+    _table(data, place)[place.key] = list(value) if isinstance(value, tuple) else value
+
+
+def read(data: dict[str, Any], place: Place) -> Any:
+    """The value at a resolved path in Scene.to_dict()'s data (its declared default where the table
+    leaves it out); write's reverse."""
+    return _table(data, place).get(place.key, place.param.default)
+
+
+def _table(data: dict[str, Any], place: Place) -> dict[str, Any]:
+    """The table of Scene.to_dict()'s data that a resolved path's key lives in (made where it is missing)."""
     section = place.section
     if section.startswith("effects."):
-        table = data["effects"][section[len("effects."):]]
-    elif _SLOT.fullmatch(section):
-        table = data["hybrid"]["slots"][int(_SLOT.fullmatch(section).group(1))].setdefault("params", {})
-    elif section.startswith("objects["):
+        return data["effects"][section[len("effects."):]]
+    slot = _SLOT.fullmatch(section)
+    if slot:
+        return data["hybrid"]["slots"][int(slot.group(1))].setdefault("params", {})
+    if section.startswith("objects["):
         steps = section.split(".")
         last = steps.pop() if steps[-1] in _OBJECT_TABLES or _MODIFIER.fullmatch(steps[-1]) else ""
         node = object_entry(data, steps, section)
         modifier = _MODIFIER.fullmatch(last)
         if modifier:
-            table = node[modifier.group(1)][int(modifier.group(2))]
-        else:
-            table = node.setdefault(last, {}) if last else node
-    else:
-        table = data[section]
-    table[place.key] = list(value) if isinstance(value, tuple) else value
+            return node[modifier.group(1)][int(modifier.group(2))]
+        return node.setdefault(last, {}) if last else node
+    return data[section]

@@ -41,7 +41,7 @@ from ..explorer.camera_controller import CameraController, Movement
 from ..explorer.progressive import CONVERGED, MOVING as MOVING_STATE
 from ..explorer.settings import from_environment
 from ..explorer.surface import closest_approach, distance_function
-from ..explorer.viewer import Viewer
+from ..explorer.viewer import Stats, Viewer
 from .csv_table import write_csv
 from .timing import machine_description
 
@@ -102,23 +102,6 @@ class Phase:
     costs: dict = field(default_factory=dict)  # the effect costs the panel would show after it
 
 
-class _Overhead:
-    """What app.Stats keeps (app.py imports GLFW and imgui, so not from there): the smoothed frame and draw
-    times, whose difference the window takes off the budget it gives the scheduler."""
-
-    def __init__(self) -> None:
-        self.frame_s = self.render_s = 0.0
-
-    def update(self, frame_s: float, render_s: float) -> None:
-        w = 0.2 if self.frame_s else 1.0
-        self.frame_s += w * (frame_s - self.frame_s)
-        self.render_s += w * (render_s - self.render_s)
-
-    @property
-    def seconds(self) -> float:
-        return max(0.0, self.frame_s - self.render_s)
-
-
 class Session:
     """One scene's scripted session: a fresh Renderer and Viewer on an offscreen screen of the window's size."""
 
@@ -132,7 +115,7 @@ class Session:
         self.phases: list[Phase] = []
         self.begin = self.last = time.perf_counter()
         self.renderer = self.viewer = None
-        self.overhead = _Overhead()
+        self.overhead = Stats()  # the window's own smoothing of frame and draw times
 
     # --- frames --------------------------------------------------------------------------------------
 
@@ -143,7 +126,7 @@ class Session:
         dt, self.last = t0 - self.last, t0
         scene = scene_for(dt)
         viewer = self.viewer
-        viewer.scheduler.budget_s = max(0.4 * self.budget_s, self.budget_s - self.overhead.seconds)
+        viewer.scheduler.budget_s = self.overhead.draw_budget(self.budget_s)
         compiled = self.renderer.compilations
         spent, jobs = viewer.draw(t0, self.size, scene, self.samples)
         viewer.view.present(self.size)

@@ -156,7 +156,7 @@ class App(Actions):
         render_s, jobs = 0.0, 0
         fb = self.framebuffer_size
         if fb[0] > 0 and fb[1] > 0:  # a minimised window has no framebuffer
-            self.scheduler.budget_s = max(0.4 * self.frame_budget_s, self.frame_budget_s - self.stats.overhead_s)
+            self.scheduler.budget_s = self.stats.draw_budget(self.frame_budget_s)
             render_s, jobs = self._draw_fractal(now, fb)
             self.view.present(fb)
         _ = self.ctx.error  # clear anything moderngl left, before PyOpenGL runs

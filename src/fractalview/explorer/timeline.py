@@ -33,9 +33,9 @@ from ..animation import scene_at
 from ..animation.camera import VIEW
 from ..animation.flight import Sample, with_flight
 from ..animation.parse import MAX_DURATION
-from ..animation.paths import PathProblem, Place, resolve, write
+from ..animation.paths import PathProblem, read, resolve, write
 from ..animation.shutter import offset
-from ..scene import Scene, SceneError, object_entry, scene_from_dict
+from ..scene import Scene, SceneError, scene_from_dict
 
 KEY_EPS = 1e-3  # seconds: a key this close to the current time is "the key at the current time"
 NEW_DURATION = 10.0  # seconds: the animation a still scene gets when it is first keyed
@@ -291,30 +291,3 @@ def _posed(scene: Scene, t: float, edits: dict[str, Any]) -> Scene:
     for path, value in edits.items():
         write(data, resolve(scene, path), value)
     return scene_from_dict(data, "<edit>")
-
-
-def read(data: dict[str, Any], place: Place) -> Any:
-    """The value at a resolved path in Scene.to_dict()'s data (paths.write's reverse)."""
-    section = place.section
-    if section.startswith("effects."):
-        table = data["effects"][section[len("effects."):]]
-    elif section.startswith("hybrid.slots["):
-        index = int(section[len("hybrid.slots["):section.index("]")])
-        table = data["hybrid"]["slots"][index].get("params", {})
-    elif section.startswith("objects["):
-        steps = section.split(".")
-        last = steps[-1]
-        modifier = last.startswith(("deform[", "domain["))
-        if last in ("params", "transform", "material") or modifier:
-            steps.pop()
-        else:
-            last = ""
-        node = object_entry(data, steps, section)
-        if modifier:
-            kind, index = last[:-1].split("[")
-            table = node[kind][int(index)]
-        else:
-            table = node.get(last, {}) if last else node
-    else:
-        table = data[section]
-    return table.get(place.key, place.param.default)

@@ -47,6 +47,11 @@ class Stats:
         self.frame_ms += w * (1000.0 * frame_s - self.frame_ms)
         self.render_ms += w * (1000.0 * render_s - self.render_ms)
 
+    def draw_budget(self, frame_budget_s: float) -> float:
+        """What the fractal's draws get of the frame budget: the rest of a frame taken off, keeping at
+        least 40% of it (the scheduler's budget_s)."""
+        return max(0.4 * frame_budget_s, frame_budget_s - self.overhead_s)
+
 
 class Viewer:
     def __init__(self, ctx: moderngl.Context, renderer: Renderer, budget_s: float,

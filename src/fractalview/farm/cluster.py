@@ -73,3 +73,9 @@ def task_resources(client) -> dict[str, float] | None:
 
 def worker_count(client) -> int:
     return len(client.scheduler_info().get("workers", {}))
+
+
+def window(client) -> int:
+    """Tasks to keep in flight: two per worker keeps each busy while its last result travels, and the
+    client holds a few results, not the whole job."""
+    return 2 * max(1, worker_count(client)) + 2

@@ -13,7 +13,7 @@ from typing import Callable
 import numpy as np
 
 from ..scene import Scene
-from .cluster import FarmError, task_resources, worker_count
+from .cluster import FarmError, task_resources, window
 from .stream import Failed, in_order
 from .tasks import render_pixels, shader_key
 
@@ -35,8 +35,7 @@ def render_poster(client, scene: Scene, width: int, height: int, tile: int = TIL
     image = np.zeros((height, width, 3), np.uint8)
     key = shader_key(scene)
     tasks = ((i, render_pixels, (text, width, height, region, None, key)) for i, region in enumerate(parts))
-    window = 2 * max(1, worker_count(client)) + 2
-    for done, (i, pixels) in enumerate(in_order(client, tasks, window, task_resources(client)), start=1):
+    for done, (i, pixels) in enumerate(in_order(client, tasks, window(client), task_resources(client)), start=1):
         if isinstance(pixels, Failed):
             x, y, w, h = parts[i]
             raise FarmError(f"tile {i} ({w}x{h} at {x},{y}) failed on every try: {pixels.error}")
