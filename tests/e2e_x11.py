@@ -49,6 +49,10 @@ def wait_for(condition, timeout: float, what: str, interval: float = 0.05):
         time.sleep(interval)
 
 
+QUERIES = ("search", "getdisplaygeometry", "getmouselocation", "getwindowgeometry")  # xdotool calls that send nothing
+RESTED_S = 0.5  # asleep this long after the last input sent: the explorer has read it (frames_pass)
+
+
 class XServer:
     """A private Xvfb, started with -noreset: without it the server resets whenever its last client
     disconnects (each xdotool call is a client), and a connection made during a reset is refused, so one
@@ -62,6 +66,7 @@ class XServer:
             number = random.randrange(1000, 30000)
             if self._start(number, width, height, problems):
                 self.display = f":{number}"
+                self.last_sent = 0.0  # time.time() of the last xdotool call that sent input (frames_pass)
                 break
         else:
             raise AssertionError("Xvfb did not start: " + " | ".join(problems[-3:]))
@@ -99,6 +104,8 @@ class XServer:
                                 env={**os.environ, "DISPLAY": self.display})
         if result.returncode != 0 and args[0] != "search":
             raise AssertionError(f"xdotool {' '.join(map(str, args))}: {result.stderr.strip()}")
+        if args[0] not in QUERIES:
+            self.last_sent = time.time()
         return result.stdout
 
     def grab(self) -> np.ndarray:
@@ -280,9 +287,17 @@ class Explorer:
         return wait_for(steady, 60, f"panel widget {name} to be shown and stay put")
 
     def frames_pass(self, count: int = 2, timeout: float = 60) -> None:
-        """Wait until the explorer has drawn `count` more frames, so that it has seen what was sent."""
-        start = self.ui()["frame"]
-        wait_for(lambda: self.ui()["frame"] >= start + count, timeout, f"{count} frames to be drawn")
+        """Wait until the explorer has drawn `count` more frames, or has fallen asleep since it was sent
+        its last input, so that it has seen what was sent. It sleeps only after a second without input
+        (explorer/wake.py), drawing frames all along, so asleep since RESTED_S after that input it has
+        read it. Input that makes no event (the pointer moved where it is) would leave it asleep:
+        move_pointer always makes one."""
+        start, sent = self.ui()["frame"], self.x.last_sent
+
+        def passed():
+            ui = self.ui()
+            return ui["frame"] >= start + count or (ui["asleep"] is not None and ui["asleep"] > sent + RESTED_S)
+        wait_for(passed, timeout, f"{count} frames to be drawn")
 
     def reveal(self, name: str) -> list[float]:
         """Scroll the panel (mouse wheel over it) until the widget is inside it; its rectangle."""
@@ -349,7 +364,9 @@ class Explorer:
             self.x.xdotool("keyup", key)
 
     def move_pointer(self, x: float, y: float) -> None:
-        self.x.xdotool("mousemove", int(x), int(y))
+        """By way of the pixel beside, so that the explorer has an event to wake to even if the pointer
+        is there already (frames_pass)."""
+        self.x.xdotool("mousemove", int(x) + 1, int(y), "mousemove", int(x), int(y))
 
     def drag(self, start, end, button: int = 1, steps: int = 8, step_s: float = 0.05) -> None:
         self.move_pointer(*start)

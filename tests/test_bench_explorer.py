@@ -37,3 +37,20 @@ def test_a_short_session_records_every_phase(renderer, tmp_path):
     assert [r["phase"] for r in rows] == list(explorer.PHASES)
     assert "| mandelbulb | fly |" in (tmp_path / "explorer-bench.md").read_text()
     assert (tmp_path / "explorer-bench.png").stat().st_size > 10_000
+
+
+def test_the_idle_report_says_which_targets_held_and_which_were_missed():
+    """bench idle's report from its figures (the run itself, a real window for over a minute, is the
+    benchmark's): a share over 1% of a core, or a frame drawn asleep, is marked missed."""
+    from fractalview.bench import explorer_idle
+
+    measured = {"load_start": "0.1 0.2 0.3", "load_end": "0.2 0.2 0.3", "converged_s": 3.2, "asleep_s": 9.5,
+                "costs_ms": {"ao": 30.1}, "asleep_cpu": 0.3, "asleep_frames": 0, "hidden_phase": "refining",
+                "hidden_cpu": 0.1, "hidden_frames": 0, "key_to_frame_s": 0.09, "key_frame_phase": "moving",
+                "key_frame_ms": 70.0}
+    good = explorer_idle.report(measured, "mandelbulb", "a test")
+    assert "missed" not in good and "0.30% of a core, 0 frames" in good and "ao 30.1 ms" in good
+    for change in ({"asleep_cpu": 1.5}, {"asleep_frames": 3}, {"hidden_frames": 2}, {"key_frame_phase": "converged"}):
+        assert good.count("met") - explorer_idle.report({**measured, **change}, "mandelbulb", "a test").count(
+            "met") == 1, change
+        assert "**missed**" in explorer_idle.report({**measured, **change}, "mandelbulb", "a test"), change

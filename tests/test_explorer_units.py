@@ -521,6 +521,64 @@ def test_watcher_sees_edits_additions_and_removals(tmp_path):
     assert watcher.changed() == [two]
 
 
+def test_watcher_sees_a_folder_made_after_it_started_and_only_glsl_files(tmp_path):
+    watcher = hot_reload.ShaderWatcher(tmp_path / "user", interval_s=0.0)  # `new` makes it later
+    assert watcher.changed() == []
+    (tmp_path / "user" / "fractals" / "deep").mkdir(parents=True)
+    (tmp_path / "user" / "fractals" / "notes.txt").write_text("not a shader")
+    bulb = tmp_path / "user" / "fractals" / "deep" / "bulb.glsl"
+    bulb.write_text("// bulb\n")
+    assert watcher.changed() == [bulb]
+    assert watcher.changed() == []
+
+
+def test_a_sleeping_window_waits_until_the_work_due_and_looks_again_at_the_files_or_the_pad():
+    from fractalview.explorer import wake
+
+    assert wake.wait_s(10.0, None, pad=False) == wake.LOOK_S  # the hot reload's next look
+    assert wake.wait_s(10.0, None, pad=True) == wake.PAD_S  # sticks send no events
+    assert wake.wait_s(10.0, 10.2, pad=False) == pytest.approx(0.2)  # the idle work's time
+    assert wake.wait_s(10.0, 30.0, pad=False) == wake.LOOK_S
+    assert wake.wait_s(10.0, 9.0, pad=False) > 0.0  # overdue: a short wait (GLFW takes only a positive timeout)
+
+
+def test_a_sleeping_window_is_told_when_the_idle_work_is_due_and_that_none_is_left(renderer):
+    """The window sleeps until idle_work_due: the effect costs MEASURE_AFTER_S after the last input, the
+    neighbours' programs PRECOMPILE_AFTER_S after it, then None (no more waking for it)."""
+    from fractalview.explorer.viewer import MEASURE_AFTER_S, PRECOMPILE_AFTER_S, Viewer
+
+    scene = scene_of("menger")
+    size = (24, 16)
+    screen = renderer.ctx.framebuffer(color_attachments=[renderer.ctx.texture(size, 4)])
+    viewer = Viewer(renderer.ctx, renderer, budget_s=1.0, screen=screen)
+    now, touched = 0.0, -0.5
+    viewer.draw(now, size, scene, 1, last_input=touched)
+    assert viewer.idle_work_due(scene, size, touched) is None  # refining: the window draws anyway
+    for _ in range(400):
+        now += 0.05
+        viewer.draw(now, size, scene, 1, last_input=touched)
+        if not viewer.scheduler.busy:
+            break
+    assert viewer.idle_work_due(scene, size, touched) == touched + MEASURE_AFTER_S
+    assert viewer.idle_work_due(scene, size, touched, measure_effects=False) is None
+    for _ in range(400):
+        now += 0.05
+        viewer.draw(now, size, scene, 1, last_input=touched)
+        if not viewer.effect_costs.due(scene, size):
+            break
+    assert set(viewer.effect_costs.costs_ms) == set(scene.effects)
+    due = viewer.idle_work_due(scene, size, touched)
+    assert due is not None and due >= touched + PRECOMPILE_AFTER_S
+    for _ in range(len(catalog.effects()) + 1):
+        now = max(now + 0.05, due)
+        viewer.draw(now, size, scene, 1, last_input=touched)
+        due = viewer.idle_work_due(scene, size, touched)
+        if due is None:
+            break
+    assert due is None
+    assert viewer.idle_work_due(scene.with_effect("fog", "fog" not in scene.effects), size, touched) is not None
+
+
 def test_a_malformed_declaration_is_named_by_file_and_line(tmp_path):
     (tmp_path / "effects").mkdir()
     bad = tmp_path / "effects" / "bad.glsl"

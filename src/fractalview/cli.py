@@ -465,7 +465,7 @@ def _bench(argv: list[str]) -> int:
 
     parser = argparse.ArgumentParser(prog="fractalview bench", description="Measure what quality costs.")
     parser.add_argument("which", choices=["scenes", "objects", "effects", "accuracy", "zoom", "mesh", "animation",
-                                          "farm", "explorer", "startup", "cone", "scale"],
+                                          "farm", "explorer", "idle", "startup", "cone", "scale"],
                         help="scenes: every scene's render time; objects: each scene of objects and what each "
                              "object costs; effects: each effect alone against the bare scene; accuracy: every quality knob "
                              "swept against a converged reference; zoom: float against double in a deep zoom; "
@@ -474,7 +474,8 @@ def _bench(argv: list[str]) -> int:
                              "what motion blur costs; farm: frames per minute in-process and on 1 and 2 local "
                              "Dask workers, the farm's overheads, and a model of scaling to N machines; explorer: "
                              "scripted sessions (open, fly, orbit, drag, toggle, next scene) replayed through the "
-                             "explorer's own drawing offscreen (--scene NAME, or all); startup: a whole "
+                             "explorer's own drawing offscreen (--scene NAME, or all), then idle; idle: the real "
+                             "explorer window left alone, its CPU share and frames asleep and hidden; startup: a whole "
                              "fractalview render against its draw; cone: each still scene with and without the cone pre-pass, at "
                              "equal error; scale: time and peak memory of a render from 1 to 151 megapixels")
     parser.add_argument("--fractal", action="append", help="only this fractal (repeatable)")
@@ -495,7 +496,13 @@ def _bench(argv: list[str]) -> int:
     if args.which == "explorer":
         from .bench import explorer
 
-        return explorer.run(args.out, *(args.size or (1280, 720)), runs=args.runs or 1, scenes=args.scene)
+        status = explorer.run(args.out, *(args.size or (1280, 720)), runs=args.runs or 1, scenes=args.scene)
+        from .bench import explorer_idle
+        return max(status, explorer_idle.run(args.out))
+    if args.which == "idle":
+        from .bench import explorer_idle
+
+        return explorer_idle.run(args.out)
     unknown = [f for f in args.fractal or [] if f not in catalog.fractals()]
     if unknown:
         raise SceneError(f"--fractal: unknown fractal {unknown[0]!r} (known: {', '.join(catalog.fractals())})")

@@ -610,6 +610,11 @@ def _report(rows, machine: str, size, runs: int) -> str:
         "budget / (budget - overhead) times as long, where draws dominate. `FRACTALVIEW_FRAME_LOG` writes the "
         "window's own figures per frame (frame_ms, render_ms, phase, resolution) to compare with.",
         "",
+        "## Idle",
+        "",
+        "The last phase runs the real window, converged and left alone, and a hidden one: its CPU share "
+        "and frames drawn asleep, in [explorer-idle.md](explorer-idle.md) (`fractalview bench idle` alone).",
+        "",
         "Rerun: `fractalview bench explorer` (`--size WxH`, `--runs N`, `--scene NAME` repeatable, or "
         "`--scene all` for every scene but the animated ones).",
     ]

@@ -24,7 +24,7 @@ from imgui_bundle.python_backends.glfw_backend import GlfwRenderer  # noqa: E402
 from ..context import ContextError  # noqa: E402
 from ..renderer import Renderer  # noqa: E402
 from ..scene import Scene  # noqa: E402
-from . import back_out_prompt, confirm_dialog, help_overlay, hot_reload, screenshots  # noqa: E402
+from . import back_out_prompt, confirm_dialog, help_overlay, hot_reload, screenshots, wake  # noqa: E402
 from .actions import Actions, save_path  # noqa: E402
 from .bookmarks import Bookmarks  # noqa: E402
 from .camera_controller import CameraController  # noqa: E402
@@ -82,6 +82,9 @@ class App(Actions):
         self.controller = CameraController(self._distance)
         self.camera_distance = math.nan
         self._frames_drawn = 0
+        self._sleeping = False  # the loop waits for events and draws nothing (_asleep)
+        self._woken = False  # something wants a frame drawn: the window was uncovered, a file changed
+        self._changed_files: list[Path] = []  # seen by the hot reload while asleep, for the next frame
         self._open_window()
         self.watcher = hot_reload.ShaderWatcher()
 
@@ -111,6 +114,11 @@ class App(Actions):
         self.backend = GlfwRenderer(self.window, attach_callbacks=False)
         self.input = Input(self.backend)
         self.input.attach(self.window)
+        glfw.set_window_refresh_callback(self.window, self._wake)  # uncovered: its picture is gone
+        glfw.set_framebuffer_size_callback(self.window, self._wake)
+
+    def _wake(self, *_) -> None:
+        self._woken = True
 
     def close(self) -> None:
         if self.file_render is not None:  # asked about on the way out (Actions: quit)
@@ -132,8 +140,10 @@ class App(Actions):
         start = last = time.perf_counter()
         try:
             while not self.quit:
-                if self._idle():
-                    glfw.wait_events_timeout(0.25)
+                if self._asleep():  # nothing to draw: no frame at all until an event or work is due
+                    continue
+                if self._idle() and not self._idle_work_due(time.perf_counter()):
+                    glfw.wait_events_timeout(wake.IDLE_FRAME_S)  # just touched: a frame now and then
                 else:
                     glfw.poll_events()
                 if glfw.window_should_close(self.window):  # the close button: asked like Ctrl+Q
@@ -156,6 +166,54 @@ class App(Actions):
     def _on_term(self, signum, frame) -> None:
         self.quit = True
         glfw.post_empty_event()
+
+    def _asleep(self) -> bool:
+        """True after waiting instead of drawing a frame (ask again); False: draw one. It waits while the
+        window is minimised or hidden, and while the view rests (wake.py): converged, untouched, with no
+        idle work due and nothing under way."""
+        if glfw.get_window_attrib(self.window, glfw.ICONIFIED) or not glfw.get_window_attrib(self.window, glfw.VISIBLE):
+            glfw.wait_events_timeout(wake.LOOK_S)  # until shown again: no frame, no idle work
+            return not (self.quit or glfw.window_should_close(self.window))
+        now = time.perf_counter()
+        due = self._next_due(now)
+        if due is not None and due <= now:
+            self._sleeping = False
+            return False
+        if not self._sleeping:  # an event may have come during the last frame: look before sleeping
+            seen = self.input.last_event
+            glfw.poll_events()
+            if self.input.last_event != seen or self._woken or self.quit:
+                return False
+            self._sleeping = True
+            self._write_ui_map(asleep=True)
+        pad = gamepad.connected()
+        glfw.wait_events_timeout(wake.wait_s(now, due, pad))
+        self._changed_files += self.watcher.changed()
+        if self._changed_files or (pad and gamepad.touched(self.window)):
+            self._woken = True
+        if self.quit or self._woken or glfw.window_should_close(self.window) or \
+                time.perf_counter() - self.input.last_event < wake.AWAKE_AFTER_INPUT_S:
+            self._sleeping = False
+            return False
+        return True
+
+    def _next_due(self, now: float) -> float | None:
+        """When the next frame is due while the view rests: now if anything is under way or the user
+        touched the input within AWAKE_AFTER_INPUT_S; the idle work's time; None: not before an event."""
+        if not self._idle() or self._woken or self.file_render is not None or self.panel.browser.dialogs.busy \
+                or now - self.input.last_event < wake.AWAKE_AFTER_INPUT_S:
+            return now
+        return self._idle_work_at()
+
+    def _idle_work_at(self) -> float | None:
+        """When the effect costs or the neighbours' programs are due (Viewer.idle_work_due); None: done."""
+        return self.viewer.idle_work_due(self.shown, self.area_size, self.input.last_event,
+                                         self.settings.idle_work and not self.problems())
+
+    def _idle_work_due(self, now: float) -> bool:
+        """Idle work to do now: frame after frame until it is done, not at the idle rate."""
+        due = self._idle_work_at()
+        return due is not None and due <= now
 
     def _idle(self) -> bool:
         """Nothing to draw but what an event would bring. Events imgui holds for later frames count: it
@@ -183,7 +241,8 @@ class App(Actions):
             self.timeline.advance(self.scene, dt)
             self.timeline.sample(self.scene)  # a flight being recorded takes the view it flew to
         self.poll_file_render()
-        changed_files = self.watcher.changed()
+        changed_files, self._changed_files = self._changed_files + self.watcher.changed(), []
+        self._woken = False
         if changed_files:
             self._reload(changed_files)
         render_s, jobs = 0.0, 0
@@ -315,12 +374,15 @@ class App(Actions):
             "costs_ms": {k: round(v, 2) for k, v in self.effect_costs.costs_ms.items()},
             "problems": self.problems()}) + "\n")
 
-    def _write_ui_map(self) -> None:
+    def _write_ui_map(self, asleep: bool = False) -> None:
+        """asleep: written as the loop goes to sleep, with the last frame's state and no new frame. A
+        reader waiting for frames can stop waiting once the explorer fell asleep after its input."""
         path = self.settings.ui_map
         if path is None:
             return
-        self._frames_drawn += 1  # in the map, so that a reader can wait for frames rather than for time
-        data = {"frame": self._frames_drawn, "window": list(self.window_size), "widgets": self.panel.rects,
+        self._frames_drawn += 0 if asleep else 1  # so that a reader can wait for frames rather than for time
+        data = {"frame": self._frames_drawn, "asleep": time.time() if asleep else None,
+                "window": list(self.window_size), "widgets": self.panel.rects,
                 "scene": self.scene.to_dict(), "phase": self.scheduler.phase, "problems": self.problems(),
                 "typing": imgui.get_io().want_text_input, "message": self.message,
                 "fields": {"open": self.panel.fields.open_path, "save": self.panel.fields.save_path,

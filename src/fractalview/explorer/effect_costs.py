@@ -68,6 +68,10 @@ class EffectCosts:
     def measuring(self) -> bool:
         return bool(self._plan)
 
+    def due(self, scene: Scene, full_size: tuple[int, int]) -> bool:
+        """True while something is left to time for this scene at this size (next() would give it)."""
+        return bool(scene.effects) and (scene != self.scene or full_size != self.full_size or self.measuring)
+
     def _start(self, scene: Scene, full_size: tuple[int, int], pixels: int, tile: int) -> None:
         self.scene, self.full_size = scene, full_size
         self._times, self._plan = {}, []

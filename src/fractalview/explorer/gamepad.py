@@ -53,6 +53,16 @@ def poll(window, dt: float, view_height: int) -> PadInput | None:
     return None
 
 
+def connected() -> bool:
+    """True when a gamepad is plugged in (a sleeping window reads it now and then: it sends no events)."""
+    return any(glfw.joystick_is_gamepad(jid) for jid in range(glfw.JOYSTICK_1, glfw.JOYSTICK_LAST + 1))
+
+
+def touched(window) -> bool:
+    """True when the pad would move or turn the view or change the fly speed (it wakes the window)."""
+    return bool(poll(window, 1.0, 1))
+
+
 def _stick(x: float, y: float) -> tuple[float, float]:
     """A stick's position past the dead zone, its travel rescaled to 0..1 (radially, so diagonals hold)."""
     length = (x * x + y * y) ** 0.5

@@ -10,6 +10,8 @@ recompiles; a compile error then comes back from Programs with its file and line
 
 from __future__ import annotations
 
+import os
+
 import time
 from pathlib import Path
 from typing import Any
@@ -36,14 +38,25 @@ class ShaderWatcher:
         self._seen = self._snapshot()
         self._next_poll = 0.0
 
-    def _snapshot(self) -> dict[Path, tuple[float, int]]:
+    def _snapshot(self) -> dict[str, tuple[float, int]]:
+        """Every .glsl file's (mtime, size), by scandir: a sleeping window looks twice a second, and
+        Path.rglob with a stat a file took 2.5 ms for the 76 shipped files."""
         found = {}
-        for path in (p for folder in self.folders if folder.is_dir() for p in folder.rglob("*.glsl")):
+        folders = [str(folder) for folder in self.folders]
+        while folders:
             try:
-                st = path.stat()
-            except OSError:
+                entries = list(os.scandir(folders.pop()))
+            except OSError:  # not there (yet), or gone
                 continue
-            found[path] = (st.st_mtime, st.st_size)
+            for entry in entries:
+                try:
+                    if entry.is_dir():
+                        folders.append(entry.path)
+                    elif entry.name.endswith(".glsl"):
+                        st = entry.stat()
+                        found[entry.path] = (st.st_mtime, st.st_size)
+                except OSError:
+                    continue
         return found
 
     def changed(self, now: float | None = None) -> list[Path]:
@@ -53,7 +66,7 @@ class ShaderWatcher:
             return []
         self._next_poll = now + self.interval_s
         current = self._snapshot()
-        paths = sorted(p for p in set(current) | set(self._seen) if current.get(p) != self._seen.get(p))
+        paths = sorted(Path(p) for p in set(current) | set(self._seen) if current.get(p) != self._seen.get(p))
         self._seen = current
         return paths
 

@@ -69,6 +69,7 @@ class Viewer:
         self._draft_of: tuple[Scene, Scene] | None = None
         self._changed_at = -math.inf
         self._warm: set[tuple] = set()  # structures compiled and drawn once (their JIT paid)
+        self._no_idle_work: tuple | None = None  # (scene, size) with no idle work left
 
     def draw(self, now: float, size: tuple[int, int], scene: Scene, samples: int,
              sample_scene: Callable[[int], Scene] | None = None, screenshot=None,
@@ -149,30 +150,50 @@ class Viewer:
             used += time.perf_counter() - t
         return used
 
+    def idle_work_due(self, scene: Scene, size: tuple[int, int], last_input: float,
+                      measure_effects: bool = True) -> float | None:
+        """When draw() would next do idle work for this scene if nothing changes (the window sleeps until
+        then), or None when none is left: effect costs known, neighbours compiled. None while the
+        scheduler is busy too: the window draws anyway, and this is asked again when it converges."""
+        if not measure_effects or self.scheduler.busy or self.programs.error:
+            return None
+        if self._no_idle_work == (scene, size):  # asked at every wake of a sleeping window: no 10 scenes built
+            return None
+        if self.effect_costs.due(scene, size):
+            return last_input + MEASURE_AFTER_S
+        if next(self._cold_neighbours(scene), None) is not None:
+            return max(self._changed_at, last_input) + PRECOMPILE_AFTER_S
+        self._no_idle_work = (scene, size)
+        return None
+
+    def _cold_neighbours(self, scene: Scene):
+        """The scene with each effect toggled, as far as it is allowed, whose program is not warm yet."""
+        for name in catalog.effects():
+            try:
+                neighbour = scene.with_effect(name, name not in scene.effects)
+            except SceneError:  # excluded by an effect the scene has
+                continue
+            if structure_key(neighbour) not in self._warm:
+                yield neighbour
+
     def _precompile_neighbour(self, scene: Scene) -> float:
         """In an idle frame, compile one of the scene's neighbours (each effect toggled) and draw a pixel
         with it into each kind of target, so that the JIT is paid before the user toggles that effect: a
         toggle then shows at once. Programs stay cached for the session (Renderer keeps them by source).
         With Mesa's cache cold such a frame takes 250-500 ms here, so it waits for 2 s of idleness."""
         self._warm.add(structure_key(scene))
-        for name in catalog.effects():
-            try:
-                neighbour = scene.with_effect(name, name not in scene.effects)
-            except SceneError:  # excluded by an effect the scene has
-                continue
-            key = structure_key(neighbour)
-            if key in self._warm:
-                continue
-            self._warm.add(key)
-            t = time.perf_counter()
-            try:
-                pair = self.renderer.program(neighbour, passes=cone.passes(neighbour))
-            except ShaderError:
-                return time.perf_counter() - t
-            self.view.warm(pair, neighbour)
-            self.ctx.finish()
+        neighbour = next(self._cold_neighbours(scene), None)
+        if neighbour is None:
+            return 0.0
+        self._warm.add(structure_key(neighbour))
+        t = time.perf_counter()
+        try:
+            pair = self.renderer.program(neighbour, passes=cone.passes(neighbour))
+        except ShaderError:
             return time.perf_counter() - t
-        return 0.0
+        self.view.warm(pair, neighbour)
+        self.ctx.finish()
+        return time.perf_counter() - t
 
     def _measure_effects(self, scene: Scene, size: tuple[int, int], spent: float) -> float:
         """Time effect-cost tiles with what this frame's budget has left (at least one draw)."""
