@@ -1,4 +1,5 @@
-"""Big renders in bounded memory (issue 17): PNGs streamed band by band (png_stream.py, big_render.py),
+"""Big renders in bounded memory (issue 17): PNGs and tiled EXRs streamed band by band (png_stream.py,
+exr_stream.py, big_render.py),
 the same pixels as one render of the whole image across band and tile borders, crops that match the
 whole, the disk's space checked up front, and an interrupted render leaving nothing behind."""
 
@@ -13,7 +14,8 @@ import pytest
 from PIL import Image
 
 import fractalview
-from fractalview import big_render
+from fractalview import big_render, catalog, exr_io
+from fractalview.exr_stream import FLOAT, HALF, ExrStream
 from fractalview.files import OutputError
 from fractalview.image_io import to_8bit
 from fractalview.png_stream import PngStream
@@ -123,3 +125,107 @@ def test_a_checkpoint_of_another_render_is_not_used(renderer, tmp_path, small_ba
     sierpinski = scene_of("sierpinski")
     path = big_render.render_png(renderer, sierpinski, 64, 44, tmp_path / "big.png", tile=16)
     assert (np.asarray(Image.open(path)) == to_8bit(renderer.render(sierpinski, 64, 44, tile=16).color)).all()
+
+
+# --- EXR: tiled, streamed (exr_stream.py), read back with the openexr package ------------------------------
+
+def exr_channels(path) -> tuple[dict[str, np.ndarray], dict]:
+    import OpenEXR
+
+    with OpenEXR.File(str(path), separate_channels=True) as exr:
+        return {name: c.pixels.copy() for name, c in exr.channels().items()}, dict(exr.header())
+
+
+@pytest.mark.parametrize("rows", [(29,), (5, 11, 13), (1,) * 29])
+def test_a_streamed_exr_holds_its_channels_whatever_rows_come_at_a_time(tmp_path, rows):
+    rng = np.random.default_rng(2)
+    types = {"R": HALF, "G": HALF, "B": HALF, "depth.Z": FLOAT, "a.channel.named.longer.than.31.bytes": FLOAT}
+    data = {name: rng.uniform(-5, 5, (29, 37)).astype(np.float32) for name in types}
+    data["G"][:] = 0.25  # a tile that compresses, beside ones that do not
+    path = tmp_path / "s.exr"
+    with open(path, "wb") as handle:
+        stream = ExrStream(handle, 37, 29, types, tile=8, strings={"note": "a text"})
+        top = 0
+        for count in rows:
+            stream.write({name: values[top:top + count] for name, values in data.items()})
+            top += count
+        stream.close()
+    read, header = exr_channels(path)
+    assert header["note"] == "a text" and header["tiles"].xSize == 8
+    for name, kind in types.items():
+        assert (read[name] == data[name].astype(np.float16 if kind == HALF else np.float32)).all(), name
+
+
+def test_an_exr_stream_refuses_rows_that_do_not_fit():
+    stream = ExrStream(io.BytesIO(), 4, 2, {"Y": FLOAT}, tile=2)
+    with pytest.raises(ValueError, match=r"channels \['Y'\] of 1 x 4"):
+        stream.write({"Y": np.zeros((1, 5))})
+    with pytest.raises(ValueError, match="3 rows for an EXR of 2"):
+        stream.write({"Y": np.zeros((3, 4))})
+    stream.write({"Y": np.zeros((1, 4))})
+    with pytest.raises(ValueError, match="1 rows written of 2"):
+        stream.close()
+
+
+def test_an_exr_in_bands_and_its_crop_hold_the_whole_frames_colour_and_passes(renderer, tmp_path, small_bands):
+    """The passes asked for, and only those, at final quality (adaptive anti-aliasing, the cone pre-pass)."""
+    scene = with_preset(scene_of("menger"), "final")
+    passes = ("depth", "normal")
+    whole = exr_io.channels(renderer.render(scene, 64, 44, tile=16, aovs=True, linear=True), passes)
+    kind = big_render.ExrBands(passes)
+    path = big_render.render_streamed(renderer, scene, 64, 44, tmp_path / "big.exr", kind, tile=16)
+    read, header = exr_channels(path)
+    assert sorted(read) == sorted(whole) == ["B", "G", "R", "depth.Z", "normal.X", "normal.Y", "normal.Z"]
+    assert all((read[name] == whole[name]).all() for name in whole)
+    assert fractalview.load_scene(path) == scene and header["tiles"].xSize == 64
+    crop = big_render.render_streamed(renderer, scene, 64, 44, tmp_path / "crop.exr", kind, tile=16,
+                                      region=(13, 7, 30, 29))
+    read, _ = exr_channels(crop)
+    assert all((read[name] == whole[name][7:36, 13:43]).all() for name in whole)
+    assert np.ptp(whole["R"].astype(np.float32)) > 0.1  # a picture, not a blank
+
+
+def test_an_interrupted_exr_resumes_from_its_checkpoint(renderer, tmp_path, small_bands):
+    scene = scene_of("menger")
+    kind = big_render.ExrBands(("depth",))
+
+    def stop(done, total):
+        if done == 6:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        big_render.render_streamed(renderer, scene, 64, 44, tmp_path / "big.exr", kind, tile=16, progress=stop)
+    assert [p.name for p in tmp_path.iterdir()] == ["big.exr.parts"]
+    path = big_render.render_streamed(renderer, scene, 64, 44, tmp_path / "big.exr", kind, tile=16)
+    whole = exr_io.channels(renderer.render(scene, 64, 44, tile=16, aovs=True, linear=True), ("depth",))
+    read, _ = exr_channels(path)
+    assert all((read[name] == whole[name]).all() for name in whole)
+    assert [p.name for p in tmp_path.iterdir()] == ["big.exr"]
+
+
+def test_an_exr_the_disk_cannot_hold_is_refused_with_the_space_it_needs(renderer, tmp_path, monkeypatch):
+    Usage = namedtuple("Usage", "total used free")
+    monkeypatch.setattr(shutil, "disk_usage", lambda path: Usage(10**9, 10**9 - 10**6, 10**6))
+    with pytest.raises(OutputError, match=r"a 16384x9216 EXR and its checkpoint may take up to 1\.8 GB; the disk "
+                                          r"has 0\.0 GB free"):
+        big_render.render_streamed(renderer, scene_of("menger"), 16384, 9216, tmp_path / "poster.exr",
+                                   big_render.ExrBands())
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("shadows, colouring", [("soft_shadows", "orbit_trap"), ("hard_shadows", "iteration_colour")])
+def test_every_effect_depth_of_field_and_anti_aliasing_are_seamless_across_tiles_and_bands(
+        renderer, tmp_path, small_bands, shadows, colouring):
+    """Every effect (two scenes: each holds one of the pairs that exclude each other), an aperture and the
+    final preset's adaptive samples: in 16-pixel tiles and bands, the pixels of one tile of the whole."""
+    scene = with_preset(scene_of("menger"), "final").edited("camera", "aperture", 0.05)
+    paired = {"soft_shadows", "hard_shadows", "orbit_trap", "iteration_colour"}
+    for name in sorted(paired & set(scene.effects)):
+        scene = scene.with_effect(name, False)
+    for name in sorted(set(catalog.effects()) - paired | {shadows, colouring}):
+        scene = scene.with_effect(name, True)
+    assert set(scene.effects) == set(catalog.effects()) - paired | {shadows, colouring}
+    whole = to_8bit(renderer.render(scene, 64, 44, tile=64).color)
+    path = big_render.render_png(renderer, scene, 64, 44, tmp_path / "banded.png", tile=16)
+    assert (np.asarray(Image.open(path)) == whole).all()
+    assert whole.std() > 10

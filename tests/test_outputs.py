@@ -327,12 +327,19 @@ def test_an_existing_exr_is_kept_unless_overwrite(tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["m.exr"]  # no temporary left
 
 
-def test_without_openexr_an_exr_is_one_line_naming_the_extra(tmp_path):
+def test_an_exr_is_written_without_the_openexr_package(tmp_path):
+    """exr_stream puts the file together itself (the package cannot stream tiles): only reading it back
+    here uses the package."""
+    out = tmp_path / "x.exr"
     code = ("import sys; sys.modules['OpenEXR'] = None; from fractalview.cli import main; "
-            f"sys.exit(main(['render', {str(ROOT / 'scenes/menger.toml')!r}, '-o', {str(tmp_path / 'x.exr')!r}]))")
-    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
-    one_line_error(result, "x.exr: writing EXR needs the openexr package: pip install 'fractalview[exr]'")
-    assert list(tmp_path.iterdir()) == []
+            f"sys.exit(main(['render', {str(ROOT / 'scenes/menger.toml')!r}, '-o', {str(out)!r}, '--size', '40x24', "
+            "'--passes', 'depth']))")
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert result.returncode == 0, result.stderr
+    with OpenEXR.File(str(out), separate_channels=True) as exr:
+        assert sorted(exr.channels()) == ["B", "G", "R", "depth.Z"]
+        assert exr.channels()["R"].pixels.shape == (24, 40)
+    assert load_scene(out) == scene_of("menger")
 
 
 # --- hostile EXRs: the header walk --------------------------------------------------------------------------

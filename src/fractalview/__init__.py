@@ -4,7 +4,7 @@
     frame = fractalview.render(scene, 320, 180)                # .color .depth .steps ...
     fractalview.save_png("m.png", frame.color, scene)
     frame = fractalview.render(scene, 320, 180, linear=True)   # + .linear .occlusion .object_id
-    fractalview.save_exr("m.exr", frame, scene, passes=("depth", "normal"))  # needs the [exr] extra
+    fractalview.save_exr("m.exr", frame, scene, passes=("depth", "normal"))  # a tiled EXR
 
 The names load on first use (PEP 562), so that `import fractalview` costs nothing: the command line
 imports this package before it can catch a Ctrl-C, and `fractalview list` needs no numpy.

@@ -1,19 +1,20 @@
 """Renders of any size in bounded memory: the image is drawn band by band (a row of tiles at a time, each
-band a Renderer.render of that region, colour only) and every band is streamed into the PNG as it
-finishes (png_stream.py), through a temporary file beside the output that takes its name only when
-complete. Peak memory is a band's, whatever the image's size; `region` renders one crop of the image,
-pixel for pixel what the whole image has there.
+band a Renderer.render of that region, with only the outputs the file needs) and every band is streamed
+into the file as it finishes (a PNG: png_stream.py; a tiled EXR with the passes asked for:
+exr_stream.py), through a temporary file beside the output that takes its name only when complete. Peak
+memory is a band's, whatever the image's size; `region` renders one crop of the image, pixel for pixel
+what the whole image has there.
 
 Adaptive anti-aliasing decides per 4x4 block of the image within a tile, so bands, tiles and crops keep
 their edges on that grid (a crop is rendered over the blocks it touches, then cut): a block is never
 split differently in two renders, and a crop matches the poster exactly.
 
-An image of several bands keeps each finished one, as the PNG's samples, in a checkpoint folder beside
-the output (OUT.png.parts/, with a manifest of what is being rendered); the PNG is streamed from those
-parts once they are all there, and the folder goes. Interrupted, it leaves the parts and no file under
-the output's name, and the same command run again renders only the bands that are missing. An image of
-one band (up to 48 MB of float colour: 2048x2048 and more) goes straight into the file and, interrupted,
-leaves nothing.
+An image of several bands keeps each finished one, as the file will store it (the PNG's samples, the
+EXR's half and float channels), in a checkpoint folder beside the output (OUT.png.parts/, with a
+manifest of what is being rendered); the file is streamed from those parts once they are all there,
+and the folder goes. Interrupted, it leaves the parts and no file under the output's name, and the same
+command run again renders only the bands that are missing. An image of one band (up to 48 MB of float
+colour: 2048x2048 and more) goes straight into the file and, interrupted, leaves nothing.
 """
 
 from __future__ import annotations
@@ -27,15 +28,77 @@ from typing import Callable
 
 import numpy as np
 
+from . import exr_io
 from .adaptive_aa import BLOCK
+from .exr_stream import HALF, ExrStream
 from .files import OutputError, check_output, temporary_beside
+from .frame import Frame
 from .messages import shown_source
 from .png_stream import PngStream, quantized
 from .scene import Scene
-from .scene_io import PNG_SCENE_KEY, embedded_scene_text
+from .scene_io import EXR_SCENE_KEY, PNG_SCENE_KEY, embedded_scene_text
 
 BAND_BYTES = 48 << 20  # float colour of one band, with the renderer's tile read-backs beside it
 PNG_OVERHEAD = 1.02  # worst case of zlib on incompressible rows, with the filter bytes and chunk headers
+
+
+class PngBands:
+    """A PNG of 8 or 16 bits a channel: a band kept as its quantized samples."""
+
+    def __init__(self, bit_depth: int = 8):
+        self.bit_depth = bit_depth
+        self.render_options = {"aovs": False}
+        self.identity = f"png {bit_depth}"
+
+    def keep(self, frame: Frame) -> dict[str, np.ndarray]:
+        return {"rgb": quantized(frame.color, self.bit_depth)}
+
+    def open(self, handle, width: int, height: int, text: str, tile: int):
+        return _PngWriter(PngStream(handle, width, height, self.bit_depth, [(PNG_SCENE_KEY, text)]))
+
+    def needed_bytes(self, width: int, height: int) -> int:
+        """The most the file and its checkpoint's parts can take on disk, together."""
+        raw = width * 3 * self.bit_depth // 8 * height
+        return int((width * 3 * self.bit_depth // 8 + 1) * height * PNG_OVERHEAD) + raw + 65536
+
+    def name(self, width: int, height: int) -> str:
+        return f"a {width}x{height} PNG"
+
+
+class _PngWriter:
+    def __init__(self, stream: PngStream):
+        self.stream = stream
+
+    def write(self, kept: dict[str, np.ndarray]) -> None:
+        self.stream.write_samples(kept["rgb"])
+
+    def close(self) -> None:
+        self.stream.close()
+
+
+class ExrBands:
+    """A tiled EXR as exr_io writes one: linear half colour, the passes asked for as float layers (the
+    passes not asked for are not rendered)."""
+
+    def __init__(self, passes: tuple[str, ...] = ()):
+        self.passes = passes
+        self.render_options = {"aovs": bool(passes), "linear": True}
+        self.identity = "exr " + ",".join(passes)
+        self.types = exr_io.channel_types(passes)
+
+    def keep(self, frame: Frame) -> dict[str, np.ndarray]:
+        return exr_io.channels(frame, self.passes)
+
+    def open(self, handle, width: int, height: int, text: str, tile: int):
+        return ExrStream(handle, width, height, self.types, strings={EXR_SCENE_KEY: text})
+
+    def needed_bytes(self, width: int, height: int) -> int:
+        """The most the file and its checkpoint's parts can take on disk, together."""
+        raw = width * height * sum(2 if kind == HALF else 4 for kind in self.types.values())
+        return 2 * int(raw * PNG_OVERHEAD) + width * height // 256 + 65536  # file, parts, tile table
+
+    def name(self, width: int, height: int) -> str:
+        return f"a {width}x{height} EXR"
 
 
 def band_rows(width: int, tile: int) -> int:
@@ -53,30 +116,32 @@ def aligned(region: tuple[int, int, int, int], width: int, height: int) -> tuple
     return x0, y0, x1 - x0, y1 - y0
 
 
-def needed_bytes(width: int, height: int, bit_depth: int) -> int:
-    """The most the PNG and its checkpoint's parts can take on disk, together."""
-    raw = width * 3 * bit_depth // 8 * height
-    return int((width * 3 * bit_depth // 8 + 1) * height * PNG_OVERHEAD) + raw + 65536
-
-
-def check_space(output: Path, width: int, height: int, bit_depth: int) -> None:
+def check_space(output: Path, width: int, height: int, kind) -> None:
     """Refuse up front, in one line, an image the output's disk cannot hold."""
     folder = output.parent if str(output.parent) else Path(".")
     try:
         free = shutil.disk_usage(folder).free
     except OSError:
         return  # the write says what is wrong with the folder
-    needed = needed_bytes(width, height, bit_depth)
+    needed = kind.needed_bytes(width, height)
     if needed > free:
-        raise OutputError(f"{shown_source(output)}: a {width}x{height} PNG and its checkpoint may take up to "
+        raise OutputError(f"{shown_source(output)}: {kind.name(width, height)} and its checkpoint may take up to "
                           f"{needed / 1e9:.1f} GB; the disk has {free / 1e9:.1f} GB free")
 
 
 def render_png(renderer, scene: Scene, width: int, height: int, output: str | os.PathLike, bit_depth: int = 8,
                tile: int = 256, region: tuple[int, int, int, int] | None = None, overwrite: bool = False,
                progress: Callable[[int, int], None] | None = None) -> Path:
-    """The scene's width x height image (or its `region`, x, y, w, h with y from the top) as a PNG at
-    output, streamed band by band. progress(tiles done, tiles in all)."""
+    """render_streamed into a PNG of 8 or 16 bits a channel."""
+    return render_streamed(renderer, scene, width, height, output, PngBands(bit_depth), tile, region, overwrite,
+                           progress)
+
+
+def render_streamed(renderer, scene: Scene, width: int, height: int, output: str | os.PathLike, kind,
+                    tile: int = 256, region: tuple[int, int, int, int] | None = None, overwrite: bool = False,
+                    progress: Callable[[int, int], None] | None = None) -> Path:
+    """The scene's width x height image (or its `region`, x, y, w, h with y from the top) into output as
+    `kind` says (PngBands, ExrBands), streamed band by band. progress(tiles done, tiles in all)."""
     output = Path(output)
     rx, ry, rw, rh = region if region is not None else (0, 0, width, height)
     if not (0 <= rx and 0 <= ry and rw >= 1 and rh >= 1 and rx + rw <= width and ry + rh <= height):
@@ -91,24 +156,25 @@ def render_png(renderer, scene: Scene, width: int, height: int, output: str | os
     total = sum(per_band)
     text = embedded_scene_text(scene)
 
-    def drawn(index: int, before: int) -> np.ndarray:
+    def drawn(index: int, before: int) -> dict[str, np.ndarray]:
         top, h = bands[index]
         report = (lambda done, _: progress(before + done, total)) if progress else None
-        frame = renderer.render(scene, width, height, tile, progress=report, region=(ax, top, aw, h), aovs=False)
-        return quantized(frame.color[max(0, ry - top):min(h, ry + rh - top), rx - ax:rx - ax + rw], bit_depth)
+        frame = renderer.render(scene, width, height, tile, progress=report, region=(ax, top, aw, h),
+                                **kind.render_options)
+        return kind.keep(frame.crop(max(0, ry - top), min(h, ry + rh - top), rx - ax, rx - ax + rw))
 
     if len(bands) == 1:  # one band: straight into the file, no checkpoint to leave behind
         with temporary_beside(output, overwrite) as tmp, open(tmp, "wb") as handle:
-            check_space(output, rw, rh, bit_depth)  # after the temporary: an unwritable folder is said first
-            stream = PngStream(handle, rw, rh, bit_depth, [(PNG_SCENE_KEY, text)])
-            stream.write_samples(drawn(0, 0))
-            stream.close()
+            check_space(output, rw, rh, kind)  # after the temporary: an unwritable folder is said first
+            writer = kind.open(handle, rw, rh, text, tile)
+            writer.write(drawn(0, 0))
+            writer.close()
         return output
-    parts = Checkpoint(output, f"{text}\0{width}x{height} {rx},{ry},{rw},{rh} tile {tile} bits {bit_depth}")
+    parts = Checkpoint(output, f"{text}\0{width}x{height} {rx},{ry},{rw},{rh} tile {tile} {kind.identity}")
     if not parts.resumed:
         parts.start()  # a folder that cannot be written in is said first
         try:
-            check_space(output, rw, rh, bit_depth)
+            check_space(output, rw, rh, kind)
         except OutputError:
             parts.remove()
             raise
@@ -120,12 +186,12 @@ def render_png(renderer, scene: Scene, width: int, height: int, output: str | os
         if progress:
             progress(before, total)
     with temporary_beside(output, overwrite) as tmp, open(tmp, "wb") as handle:
-        stream = PngStream(handle, rw, rh, bit_depth, [(PNG_SCENE_KEY, text)])
+        writer = kind.open(handle, rw, rh, text, tile)
         for index in range(len(bands)):
-            samples = parts.band(index)
-            if len(samples):
-                stream.write_samples(samples)
-        stream.close()
+            kept = parts.band(index)
+            if len(next(iter(kept.values()))):
+                writer.write(kept)
+        writer.close()
     parts.remove()
     return output
 
@@ -158,24 +224,25 @@ class Checkpoint:
                               f"{exc.strerror}") from None
 
     def _path(self, index: int) -> Path:
-        return self.folder / f"band_{index:05d}.npy"
+        return self.folder / f"band_{index:05d}.npz"
 
     def has(self, index: int) -> bool:
         return self._path(index).is_file()
 
-    def keep(self, index: int, samples: np.ndarray) -> None:
-        """Written under a temporary name, then renamed: a part is whole or absent."""
+    def keep(self, index: int, kept: dict[str, np.ndarray]) -> None:
+        """A band's arrays by name, written under a temporary name, then renamed: a part is whole or absent."""
         tmp = self.folder / f"band_{index:05d}.tmp"
         try:
             with open(tmp, "wb") as handle:
-                np.save(handle, samples)
+                np.savez(handle, **kept)
             os.replace(tmp, self._path(index))
         except OSError as exc:
             tmp.unlink(missing_ok=True)
             raise OutputError(f"{shown_source(self.folder)}: cannot keep a band: {exc.strerror}") from None
 
-    def band(self, index: int) -> np.ndarray:
-        return np.load(self._path(index))
+    def band(self, index: int) -> dict[str, np.ndarray]:
+        with np.load(self._path(index)) as arrays:
+            return {name: arrays[name] for name in arrays.files}
 
     def remove(self) -> None:
         shutil.rmtree(self.folder, ignore_errors=True)

@@ -14,8 +14,8 @@ if TYPE_CHECKING:
     from .declarations import Param
 
 SUBCOMMANDS = ("render", "animate", "list", "bench", "new", "check")
-MAX_PIXELS = 64 * 10**6  # a frame held whole (an EXR, the farm, video): its float arrays take ~60 bytes a pixel
-MAX_SIDE = 65535  # a PNG streamed band by band (big_render.py): any size a viewer opens
+MAX_PIXELS = 64 * 10**6  # a frame held whole (the farm, video): its float arrays take ~60 bytes a pixel
+MAX_SIDE = 65535  # a PNG or EXR streamed band by band (big_render.py): any size a viewer opens
 STOP_SIGNALS = ("SIGTERM", "SIGHUP")
 SIGPIPE_STATUS = 128 + 13
 
@@ -145,8 +145,8 @@ def _size(text: str) -> tuple[int, int]:
 
 
 def _render_size(text: str) -> tuple[int, int]:
-    """render's --size: a PNG streams in bands, so only a side's length is bounded (the whole-frame
-    outputs check MAX_PIXELS in _render)."""
+    """render's --size: a PNG or EXR streams in bands, so only a side's length is bounded (the farm,
+    which holds the whole frame, checks MAX_PIXELS in _render)."""
     import argparse
 
     w, h = _width_height(text)
@@ -223,7 +223,7 @@ def _render(argv: list[str]) -> int:
     args = parser.parse_args(argv)
     _allow_embedded_code(args)
     import fractalview
-    from . import load_scene, render
+    from . import load_scene, save_png
     from .presets import with_preset, with_samples
 
     import os
@@ -244,33 +244,29 @@ def _render(argv: list[str]) -> int:
     region = args.region or (0, 0, width, height)
     if region[0] + region[2] > width or region[1] + region[3] > height:
         raise OutputError(f"--region {','.join(map(str, region))}: not within the {width}x{height} image")
-    streamed = not target.exr and not _farmed(args)
-    if not streamed and region[2] * region[3] > MAX_PIXELS:
-        raise OutputError(f"{shown_source(output)}: {'the farm' if _farmed(args) else 'an EXR'} holds the whole image "
-                          f"in memory: at most {MAX_PIXELS // 10**6} megapixels (a PNG of any size streams in bands)")
+    if _farmed(args) and region[2] * region[3] > MAX_PIXELS:
+        raise OutputError(f"{shown_source(output)}: the farm holds the whole image in memory: at most "
+                          f"{MAX_PIXELS // 10**6} megapixels (rendered here, a PNG or EXR of any size streams in bands)")
     if args.tile % 4:
         raise OutputError(f"--tile {args.tile}: a multiple of 4 (adaptive anti-aliasing's blocks)")
     if args.region and _farmed(args):
         raise OutputError("--region renders here: leave out --workers and --scheduler")
     farmed = ""
     with _progress_bar(f"rendering {region[2]}x{region[3]}") as progress:
-        if streamed:
-            from .big_render import render_png
-
-            written = render_png(fractalview.default_renderer(), scene, width, height, output, target.bit_depth,
-                                 args.tile, args.region, args.overwrite, progress)
-        elif _farmed(args):
+        if _farmed(args):
             from .farm.cluster import client, worker_count
             from .farm.poster import render_poster
 
             with client(args.workers, args.scheduler) as farm:
                 pixels = render_poster(farm, scene, width, height, progress=progress)
                 farmed = f", tiles on {worker_count(farm)} workers"
+            written = save_png(output, pixels, scene, overwrite=args.overwrite)
         else:
-            pixels = render(scene, width, height, tile=args.tile, progress=progress, region=args.region,
-                            **target.render_options)
-    if not streamed:
-        written = target.write(pixels, scene, overwrite=args.overwrite)
+            from .big_render import ExrBands, PngBands, render_streamed
+
+            kind = ExrBands(target.passes) if target.exr else PngBands(target.bit_depth)
+            written = render_streamed(fractalview.default_renderer(), scene, width, height, output, kind,
+                                      args.tile, args.region, args.overwrite, progress)
     crop = f", region {','.join(map(str, args.region))} of {width}x{height}" if args.region else ""
     print(f"wrote {written} ({region[2]}x{region[3]}{crop}, {scene.label}{target.described}{farmed})")
     return 0

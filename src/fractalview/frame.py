@@ -3,7 +3,7 @@ for its colour alone (render(..., aovs=False): the CLI, animate, the farm) leave
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -24,6 +24,11 @@ class Frame:
     object_id: np.ndarray | None = None  # int32 H x W, the object hit (scenes of objects: depth first, from 0), -1 on a miss
 
     STAGES = ("march", "normal", "shadows", "occlusion")
+
+    def crop(self, top: int, bottom: int, left: int, right: int) -> "Frame":
+        """Rows top:bottom and columns left:right of every array the frame has."""
+        return Frame(**{f.name: None if getattr(self, f.name) is None else getattr(self, f.name)[top:bottom, left:right]
+                        for f in fields(self)})
 
     @property
     def hit(self) -> np.ndarray:

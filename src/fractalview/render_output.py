@@ -3,10 +3,8 @@ passes as layers. Every choice is checked before the render, so a mistake costs 
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
-
-import numpy as np
 
 from . import passes as pass_names
 from .files import OutputError
@@ -21,7 +19,6 @@ class RenderOutput:
     exr: bool
     bit_depth: int = 8  # a PNG's
     passes: tuple[str, ...] = ()  # an EXR's layers beside its colour
-    render_options: dict = field(default_factory=dict)  # for render(): only the outputs this file needs
 
     @property
     def described(self) -> str:
@@ -29,17 +26,6 @@ class RenderOutput:
         if self.exr:
             return ", linear half float" + (f", passes {', '.join(self.passes)}" if self.passes else "")
         return ", 16-bit" if self.bit_depth == 16 else ""
-
-    def write(self, image, scene, overwrite: bool = False) -> Path:
-        """image: a Frame from render(..., **render_options), or a farm's 8-bit pixels (a PNG's)."""
-        if self.exr:
-            from .exr_io import save_exr
-
-            return save_exr(self.path, image, scene, self.passes, overwrite)
-        from .image_io import save_png
-
-        pixels = image if isinstance(image, np.ndarray) else image.color
-        return save_png(self.path, pixels, scene, overwrite=overwrite, bit_depth=self.bit_depth)
 
 
 def plan(output: str, bit_depth: str | None = None, passes: str | None = None, farmed: bool = False) -> RenderOutput:
@@ -65,8 +51,5 @@ def plan(output: str, bit_depth: str | None = None, passes: str | None = None, f
         raise OutputError(f"{shown_source(output)}: the farm assembles 8-bit PNGs only; render a 16-bit PNG "
                           "or an EXR without --workers and --scheduler")
     if exr:
-        from .exr_io import openexr
-
-        openexr(path)  # a missing package is said now, not after the render
-        return RenderOutput(path, True, passes=chosen, render_options={"aovs": bool(chosen), "linear": True})
-    return RenderOutput(path, False, bit_depth=depth, render_options={"aovs": False})
+        return RenderOutput(path, True, passes=chosen)
+    return RenderOutput(path, False, bit_depth=depth)
