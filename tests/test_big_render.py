@@ -18,7 +18,7 @@ from fractalview import big_render, catalog, exr_io
 from fractalview.exr_stream import FLOAT, HALF, ExrStream
 from fractalview.files import OutputError
 from fractalview.image_io import to_8bit
-from fractalview.png_stream import PngStream
+from fractalview.png_stream import PngStream, quantized
 from fractalview.presets import with_preset
 from conftest import scene_of
 from test_outputs import decode_png16
@@ -229,3 +229,18 @@ def test_every_effect_depth_of_field_and_anti_aliasing_are_seamless_across_tiles
     path = big_render.render_png(renderer, scene, 64, 44, tmp_path / "banded.png", tile=16)
     assert (np.asarray(Image.open(path)) == whole).all()
     assert whole.std() > 10
+
+
+@pytest.mark.parametrize("bit_depth", [8, 16])
+def test_a_tiff_in_bands_and_its_crop_hold_the_whole_images_pixels_and_scene(renderer, tmp_path, small_bands,
+                                                                             bit_depth):
+    scene = with_preset(scene_of("menger"), "final")
+    colour = renderer.render(scene, 64, 44, tile=16).color
+    whole = to_8bit(colour) if bit_depth == 8 else (quantized(colour, 16) >> 8).astype(np.uint8)
+    kind = big_render.TiffBands(bit_depth)
+    path = big_render.render_streamed(renderer, scene, 64, 44, tmp_path / "big.tif", kind, tile=16)
+    assert (np.asarray(Image.open(path)) == whole).all()  # libtiff's reading (16 bits: Pillow keeps the high byte)
+    assert fractalview.load_scene(path) == scene
+    crop = big_render.render_streamed(renderer, scene, 64, 44, tmp_path / "crop.tiff", kind, tile=16,
+                                      region=(13, 7, 30, 29))
+    assert (np.asarray(Image.open(crop)) == whole[7:36, 13:43]).all()

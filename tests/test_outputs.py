@@ -301,7 +301,9 @@ def test_render_an_exr_with_passes_and_reopen_it(renderer, tmp_path):
 
 
 @pytest.mark.parametrize("args, message", [
-    (("-o", "{tmp}/x.jpg"), "x.jpg: the output is a PNG or an EXR; give it a .png or .exr name"),
+    (("-o", "{tmp}/x.jpg"), "x.jpg: the output is a PNG, an EXR or a TIFF; give it a .png, .exr or .tif name"),
+    (("-o", "{tmp}/x.tif", "--passes", "depth"), "x.tif: --passes needs an .exr output; a TIFF holds colour only"),
+    (("-o", "{tmp}/x.tiff", "--workers", "2"), "x.tiff: the farm assembles 8-bit PNGs only"),
     (("-o", "{tmp}/x.png", "--passes", "depth"), "x.png: --passes needs an .exr output"),
     (("-o", "{tmp}/x.exr", "--passes", "depth,albedo"),
      "--passes: unknown pass 'albedo' (known: depth, normal, ao, steps, object_id)"),

@@ -1,7 +1,7 @@
 """Renders of any size in bounded memory: the image is drawn band by band (a row of tiles at a time, each
 band a Renderer.render of that region, with only the outputs the file needs) and every band is streamed
 into the file as it finishes (a PNG: png_stream.py; a tiled EXR with the passes asked for:
-exr_stream.py), through a temporary file beside the output that takes its name only when complete. Peak
+exr_stream.py; a tiled TIFF, BigTIFF past 4 GB: tiff_stream.py), through a temporary file beside the output that takes its name only when complete. Peak
 memory is a band's, whatever the image's size; `region` renders one crop of the image, pixel for pixel
 what the whole image has there.
 
@@ -37,6 +37,7 @@ from .messages import shown_source
 from .png_stream import PngStream, quantized
 from .scene import Scene
 from .scene_io import EXR_SCENE_KEY, PNG_SCENE_KEY, embedded_scene_text
+from .tiff_stream import MARKER, TiffStream, needs_big
 
 BAND_BYTES = 48 << 20  # float colour of one band, with the renderer's tile read-backs beside it
 PNG_OVERHEAD = 1.02  # worst case of zlib on incompressible rows, with the filter bytes and chunk headers
@@ -66,7 +67,9 @@ class PngBands:
 
 
 class _PngWriter:
-    def __init__(self, stream: PngStream):
+    """A band's samples to a stream of them (PngStream, TiffStream)."""
+
+    def __init__(self, stream):
         self.stream = stream
 
     def write(self, kept: dict[str, np.ndarray]) -> None:
@@ -74,6 +77,20 @@ class _PngWriter:
 
     def close(self) -> None:
         self.stream.close()
+
+
+class TiffBands(PngBands):
+    """A tiled TIFF of 8 or 16 bits a channel, a BigTIFF where it could pass 4 GB: kept as a PNG's band is."""
+
+    def __init__(self, bit_depth: int = 8):
+        super().__init__(bit_depth)
+        self.identity = f"tiff {bit_depth}"
+
+    def open(self, handle, width: int, height: int, text: str, tile: int):
+        return _PngWriter(TiffStream(handle, width, height, self.bit_depth, MARKER + text))
+
+    def name(self, width: int, height: int) -> str:
+        return f"a {width}x{height} {'BigTIFF' if needs_big(width, height, self.bit_depth) else 'TIFF'}"
 
 
 class ExrBands:

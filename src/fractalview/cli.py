@@ -203,7 +203,7 @@ def _render(argv: list[str]) -> int:
 
     parser = argparse.ArgumentParser(prog="fractalview render", description="Render a scene to a PNG or an EXR.")
     parser.add_argument("scene", help="a .toml scene or a PNG or EXR that fractalview wrote")
-    parser.add_argument("-o", "--output", required=True, help="PNG or EXR to write (the scene is embedded)")
+    parser.add_argument("-o", "--output", required=True, help="PNG, EXR or TIFF (.tif) to write (the scene is embedded)")
     parser.add_argument("--size", type=_render_size, default=(1280, 720), metavar="WxH",
                         help="default 1280x720; a PNG of any size renders in bounded memory, streamed in bands")
     parser.add_argument("--region", type=_region, metavar="X,Y,W,H",
@@ -215,7 +215,7 @@ def _render(argv: list[str]) -> int:
     parser.add_argument("--quality", metavar="PRESET", help="apply a quality preset: draft, preview or final")
     parser.add_argument("--aa", type=_samples, metavar="N", help="N anti-aliasing samples for every pixel, over the "
                         "scene's and the preset's (final adapts them: more where a pixel is noisy)")
-    parser.add_argument("--bit-depth", metavar="8|16", help="a PNG's bits per channel (default 8)")
+    parser.add_argument("--bit-depth", metavar="8|16", help="a PNG's or TIFF's bits per channel (default 8)")
     parser.add_argument("--passes", metavar="LIST", help="an EXR's layers beside its linear colour, a comma list "
                         "of depth, normal, ao, steps, object_id")
     _farm_arguments(parser, "the image's tiles")
@@ -262,10 +262,9 @@ def _render(argv: list[str]) -> int:
                 farmed = f", tiles on {worker_count(farm)} workers"
             written = save_png(output, pixels, scene, overwrite=args.overwrite)
         else:
-            from .big_render import ExrBands, PngBands, render_streamed
+            from .big_render import render_streamed
 
-            kind = ExrBands(target.passes) if target.exr else PngBands(target.bit_depth)
-            written = render_streamed(fractalview.default_renderer(), scene, width, height, output, kind,
+            written = render_streamed(fractalview.default_renderer(), scene, width, height, output, target.bands(),
                                       args.tile, args.region, args.overwrite, progress)
     crop = f", region {','.join(map(str, args.region))} of {width}x{height}" if args.region else ""
     print(f"wrote {written} ({region[2]}x{region[3]}{crop}, {scene.label}{target.described}{farmed})")
@@ -481,7 +480,8 @@ def _bench(argv: list[str]) -> int:
                         help="default 1280x720 (scenes), 640x360 (effects, mesh, animation), 320x180 (accuracy, farm)")
     parser.add_argument("--runs", type=_positive, default=None, help="timed frames per variant, median (default 5); animation: rounds (default 3); "
                              "farm: rounds (default 9)")
-    parser.add_argument("--full", action="store_true", help="accuracy: a wider sweep (takes longer)")
+    parser.add_argument("--full", action="store_true", help="accuracy: a wider sweep (takes longer); scale: the "
+                        "biggest size at the final preset too")
     parser.add_argument("--out", type=Path, default=Path("docs"), help="folder for the report (default docs/)")
     parser.add_argument("--baseline", type=Path, metavar="DIR",
                         help="scenes: also draw the one-fractal scenes from this shaders/ folder (another version), "
@@ -530,7 +530,7 @@ def _bench(argv: list[str]) -> int:
     if args.which == "scale":
         from .bench import scale
 
-        return scale.run(args.out)
+        return scale.run(args.out, full=args.full)
     if args.which == "startup":
         from .bench import startup
 

@@ -1,9 +1,10 @@
-"""Scenes on disk: TOML files, and PNGs and EXRs that carry their scene (a text chunk, a header attribute).
+"""Scenes on disk: TOML files, and PNGs, EXRs and TIFFs that carry their scene (a text chunk, a header
+attribute, the description).
 
 Whatever the path names (a hostile PNG or EXR, /dev/zero, a pipe, bytes that are not text), loading it
 either gives a Scene or raises SceneError in one line, and costs bounded time and memory: a scene is at most
 MAX_SCENE bytes, and an image's pixels are never decoded (png_text walks a PNG's chunks, exr_text an
-EXR's header).
+EXR's header, tiff_text a TIFF's directory).
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ from typing import BinaryIO
 
 import tomli_w
 
-from . import exr_text, png_text
+from . import exr_text, png_text, tiff_text
 from .files import write_atomically
 from .messages import shown_source
 from .scene import Scene, SceneError, scene_from_dict
@@ -61,7 +62,7 @@ def scene_from_toml(text: str, source: str, scene_file: Path | None = None) -> S
 
 
 def load_scene(path: str | os.PathLike) -> Scene:
-    """A Scene from a .toml scene file or from a PNG or EXR that fractalview wrote.
+    """A Scene from a .toml scene file or from a PNG, EXR or TIFF that fractalview wrote.
 
     Any file will do, and so will a pipe or a device (/dev/stdin): a stream is read only as far as a
     scene can go, so /dev/zero is refused, not read until memory runs out.
@@ -77,6 +78,9 @@ def load_scene(path: str | os.PathLike) -> Scene:
             if head[:len(exr_text.MAGIC)] == exr_text.MAGIC:
                 size = os.fstat(handle.fileno()).st_size if regular else None
                 return scene_from_toml(_exr_scene_text(handle, head, size, path), f"{path} (embedded scene)")
+            if head[:4] in tiff_text.MAGICS:
+                size = os.fstat(handle.fileno()).st_size if regular else None
+                return scene_from_toml(_tiff_scene_text(handle, size, path), f"{path} (embedded scene)")
             raw = head + handle.read(MAX_SCENE + 1 - len(head))
         except OSError as exc:
             raise SceneError(f"{shown_source(path)}: cannot read: {exc.strerror or exc}") from None
@@ -85,7 +89,7 @@ def load_scene(path: str | os.PathLike) -> Scene:
     try:
         text = raw.decode("utf-8-sig")  # a byte-order mark (Windows editors write one) is not TOML
     except UnicodeDecodeError:
-        raise SceneError(f"{shown_source(path)}: not a TOML scene or a fractalview PNG or EXR") from None
+        raise SceneError(f"{shown_source(path)}: not a TOML scene or a fractalview PNG, EXR or TIFF") from None
     return scene_from_toml(text, str(path), path)
 
 
@@ -116,6 +120,16 @@ def _png_scene_text(handle: BinaryIO, size: int | None, path: Path) -> str:
         raise SceneError(f"{shown_source(path)}: unreadable PNG: {exc}") from None
     if text is None:
         raise SceneError(f"{shown_source(path)}: this PNG carries no fractalview scene")
+    return text
+
+
+def _tiff_scene_text(handle: BinaryIO, size: int | None, path: Path) -> str:
+    try:
+        text = tiff_text.find_scene(handle, size)
+    except tiff_text.TiffTextError as exc:
+        raise SceneError(f"{shown_source(path)}: unreadable TIFF: {exc}") from None
+    if text is None:
+        raise SceneError(f"{shown_source(path)}: this TIFF carries no fractalview scene")
     return text
 
 

@@ -1,6 +1,7 @@
 """`fractalview bench scale`: time and peak memory of a whole `fractalview render` against the image's
-size, from 1 to 151 megapixels (16384x9216), the PNG streamed band by band (big_render.py). Writes
-docs/scale.md, scale.csv and scale.png.
+size, from 1 to 151 megapixels (16384x9216), the PNG streamed band by band (big_render.py), then each
+kind of file at the biggest size (and with --full the final preset). Writes docs/scale.md, scale.csv and
+scale.png.
 
 Each size is one `fractalview render` in a process of its own, timed from outside (wall clock from start
 to exit) and measured by its own peak resident memory (getrusage of the finished child, ru_maxrss), at
@@ -30,10 +31,16 @@ MEMORY_TARGET = 1 << 30
 TIME_TOLERANCE = 0.10
 
 
-def measure(size: tuple[int, int], out: Path) -> tuple[float, int]:
+# the files a poster can be, each streamed its own way, at the biggest size: (what, file name, render's options)
+FORMATS = (("PNG, 8 bits", "poster.png", ()), ("PNG, 16 bits", "poster16.png", ("--bit-depth", "16")),
+           ("tiled EXR, depth and normal passes", "poster.exr", ("--passes", "depth,normal")),
+           ("tiled TIFF, 8 bits", "poster.tif", ()))
+
+
+def measure(size: tuple[int, int], out: Path, quality: str = QUALITY, options=()) -> tuple[float, int]:
     """(seconds, peak bytes) of one render at this size, in a process of its own."""
     command = [sys.executable, "-m", "fractalview", "render", str(scenes_dir() / f"{SCENE}.toml"), "-o", str(out),
-               "--size", f"{size[0]}x{size[1]}", "--quality", QUALITY, "--overwrite"]
+               "--size", f"{size[0]}x{size[1]}", "--quality", quality, "--overwrite", *options]
     start = time.perf_counter()
     child = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     _, status, usage = os.wait4(child.pid, 0)
@@ -44,8 +51,9 @@ def measure(size: tuple[int, int], out: Path) -> tuple[float, int]:
     return seconds, usage.ru_maxrss * 1024  # kilobytes on Linux
 
 
-def run(out: Path, sizes=SIZES) -> int:
-    rows = []
+def run(out: Path, sizes=SIZES, full: bool = False) -> int:
+    """full: also the biggest size at the final preset (about ten minutes here)."""
+    rows, formats = [], []
     load_before = os.getloadavg()
     with tempfile.TemporaryDirectory() as folder:
         measure((64, 36), Path(folder) / "warm.png")  # Mesa's shader cache, the imports' page cache
@@ -54,12 +62,19 @@ def run(out: Path, sizes=SIZES) -> int:
             megapixels = size[0] * size[1] / 1e6
             rows.append((size, megapixels, seconds, peak))
             print(f"{size[0]}x{size[1]}: {seconds:.1f} s, {peak / 2**20:.0f} MB", flush=True)
+        big = sizes[-1]
+        for what, name, options in FORMATS + ((("PNG, 8 bits, final preset", "final.png", ()),) if full else ()):
+            path = Path(folder) / name
+            seconds, peak = measure(big, path, "final" if "final" in what else QUALITY, options)
+            formats.append((what, seconds, peak, path.stat().st_size))
+            path.unlink()
+            print(f"{what}: {seconds:.1f} s, {peak / 2**20:.0f} MB", flush=True)
     load_after = os.getloadavg()
-    _write(Path(out), rows, load_before, load_after)
+    _write(Path(out), rows, load_before, load_after, formats)
     return 0
 
 
-def _write(out: Path, rows, load_before, load_after) -> None:
+def _write(out: Path, rows, load_before, load_after, formats=()) -> None:
     out.mkdir(parents=True, exist_ok=True)
     reference = next(r for r in rows if r[0] == REFERENCE)
     per_mp_ref = reference[2] / reference[1]
@@ -96,6 +111,13 @@ Machine: {machine_description(default_renderer())}; load average {' '.join(f'{v:
 {chr(10).join(verdict)}
 
 ![time and memory against size](scale.png)
+
+Each kind of file at {rows[-1][0][0]}x{rows[-1][0][1]} ({QUALITY} unless said), streamed its own way (png_stream.py,
+exr_stream.py, tiff_stream.py: a TIFF that could pass 4 GB is a BigTIFF):
+
+| file | time s | peak memory MB | file MB |
+|---|---:|---:|---:|
+{chr(10).join(f"| {what} | {seconds:.1f} | {peak / 2**20:.0f} | {size / 2**20:.0f} |" for what, seconds, peak, size in formats)}
 
 Raw numbers: [scale.csv](scale.csv). Before streaming (issue 17's measurement, the same command): 333 MB at
 1920x1080, 941 MB at 3840x2160, 3.4 GB at 7680x4320, about 97 bytes a pixel; 16384x9216 was refused.
