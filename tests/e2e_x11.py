@@ -17,7 +17,6 @@ import json
 import os
 import random
 import shutil
-import signal
 import subprocess
 import sys
 import time
@@ -26,6 +25,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 from PIL import Image, ImageGrab
+
+from fractalview.processes import stop
 
 TOOLS = ("Xvfb", "xdotool")
 
@@ -142,12 +143,7 @@ class XServer:
             x.lib.XDestroyWindow(x.dpy, source)
 
     def stop(self) -> None:
-        if self.process.poll() is None:
-            self.process.terminate()
-            try:
-                self.process.wait(10)
-            except subprocess.TimeoutExpired:
-                self.process.kill()
+        stop(self.process)
 
 
 class _ClientMessage(ctypes.Structure):
@@ -409,13 +405,7 @@ class Explorer:
             self.output.close()
 
     def kill(self) -> None:
-        if self.process.poll() is None:
-            self.process.send_signal(signal.SIGTERM)
-            try:
-                self.process.wait(10)
-            except subprocess.TimeoutExpired:
-                self.process.kill()
-                self.process.wait()
+        stop(self.process)
         if not self.output.closed:
             self.output.close()
 

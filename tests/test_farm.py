@@ -88,6 +88,31 @@ def test_a_poster_from_tiles_is_byte_identical(farm):
     assert pixels.std() > 5  # a picture, not a blank
 
 
+def test_a_poster_on_workers_streams_in_bands_with_a_checkpoint_and_resumes(farm, tmp_path, monkeypatch):
+    """The farm draws big_render's bands (FarmRenderer), so its PNG streams, keeps finished bands and
+    resumes as a render here does: the same pixels as the in-process render, the first band not redrawn."""
+    from fractalview import big_render
+    from fractalview.farm.poster import FarmRenderer
+
+    monkeypatch.setattr(big_render, "BAND_BYTES", 64 * 12 * 16)  # bands of 16 rows at 64 wide
+    scene = fractalview.load_scene(ROOT / "scenes" / "menger.toml")
+    on_farm = FarmRenderer(farm, tile=32)
+
+    def stop(done, total):
+        if done == 6:  # in the second band
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        big_render.render_png(on_farm, scene, 64, 44, tmp_path / "big.png", tile=16, progress=stop)
+    assert [p.name for p in tmp_path.iterdir()] == ["big.png.parts"]
+    regions_drawn, draw = [], on_farm.render
+    monkeypatch.setattr(on_farm, "render", lambda *a, **k: regions_drawn.append(k["region"]) or draw(*a, **k))
+    path = big_render.render_png(on_farm, scene, 64, 44, tmp_path / "big.png", tile=16)
+    assert regions_drawn == [(0, 16, 64, 16), (0, 32, 64, 12)]
+    home = fractalview.render(scene, 64, 44, tile=16).color
+    assert (np.asarray(Image.open(path)) == (np.clip(home, 0, 1) * 255 + 0.5).astype(np.uint8)).all()
+
+
 def test_a_video_on_workers_decodes_to_the_frames_rendered_here(farm, tmp_path):
     import av
 

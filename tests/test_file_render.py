@@ -31,6 +31,14 @@ def test_it_writes_the_command_lines_image_with_the_scene_embedded(tmp_path):
     assert np.asarray(Image.open(tmp_path / "menger.png")).std() > 0  # a picture, not a blank
 
 
+def test_a_tiff_from_the_panel_is_the_command_lines_tiff(tmp_path):
+    job = FileRender(scene_of("menger"), tmp_path / "menger.tif", Order((24, 16), "draft", "tiff"))
+    written, said = finished(job)
+    assert written, said
+    assert Image.open(tmp_path / "menger.tif").size == (24, 16)
+    assert fractalview.load_scene(tmp_path / "menger.tif") == with_preset(scene_of("menger"), "draft")
+
+
 def test_an_exr_takes_its_passes():
     args = command(Path("s.toml"), Path("out.exr"),
                    Order((64, 32), "final", "exr", ("depth", "normal")))

@@ -52,7 +52,8 @@ class PngBands:
         self.identity = f"png {bit_depth}"
 
     def keep(self, frame: Frame) -> dict[str, np.ndarray]:
-        return {"rgb": quantized(frame.color, self.bit_depth)}
+        eight = frame.color.dtype == np.uint8 and self.bit_depth == 8  # the farm's pixels, 8-bit already
+        return {"rgb": frame.color if eight else quantized(frame.color, self.bit_depth)}
 
     def open(self, handle, width: int, height: int, text: str, tile: int):
         return _PngWriter(PngStream(handle, width, height, self.bit_depth, [(PNG_SCENE_KEY, text)]))

@@ -14,8 +14,8 @@ if TYPE_CHECKING:
     from .declarations import Param
 
 SUBCOMMANDS = ("render", "animate", "list", "bench", "new", "check")
-MAX_PIXELS = 64 * 10**6  # a frame held whole (the farm, video): its float arrays take ~60 bytes a pixel
-MAX_SIDE = 65535  # a PNG or EXR streamed band by band (big_render.py): any size a viewer opens
+MAX_PIXELS = 64 * 10**6  # a frame held whole (video): its float arrays take ~60 bytes a pixel
+MAX_SIDE = 65535  # a render streamed band by band (big_render.py, the farm's too): any size a viewer opens
 STOP_SIGNALS = ("SIGTERM", "SIGHUP")
 SIGPIPE_STATUS = 128 + 13
 
@@ -145,8 +145,8 @@ def _size(text: str) -> tuple[int, int]:
 
 
 def _render_size(text: str) -> tuple[int, int]:
-    """render's --size: a PNG or EXR streams in bands, so only a side's length is bounded (the farm,
-    which holds the whole frame, checks MAX_PIXELS in _render)."""
+    """render's --size: every render streams in bands (the farm's too), so only a side's length is
+    bounded."""
     import argparse
 
     w, h = _width_height(text)
@@ -222,11 +222,11 @@ def _render(argv: list[str]) -> int:
     _embedded_code_argument(parser)
     args = parser.parse_args(argv)
     _allow_embedded_code(args)
-    import fractalview
-    from . import load_scene, save_png
-    from .presets import with_preset, with_samples
-
+    import contextlib
     import os
+
+    from . import load_scene
+    from .presets import with_preset, with_samples
 
     from .messages import shown_source
     from .render_output import plan
@@ -244,28 +244,14 @@ def _render(argv: list[str]) -> int:
     region = args.region or (0, 0, width, height)
     if region[0] + region[2] > width or region[1] + region[3] > height:
         raise OutputError(f"--region {','.join(map(str, region))}: not within the {width}x{height} image")
-    if _farmed(args) and region[2] * region[3] > MAX_PIXELS:
-        raise OutputError(f"{shown_source(output)}: the farm holds the whole image in memory: at most "
-                          f"{MAX_PIXELS // 10**6} megapixels (rendered here, a PNG or EXR of any size streams in bands)")
     if args.tile % 4:
         raise OutputError(f"--tile {args.tile}: a multiple of 4 (adaptive anti-aliasing's blocks)")
-    if args.region and _farmed(args):
-        raise OutputError("--region renders here: leave out --workers and --scheduler")
-    farmed = ""
-    with _progress_bar(f"rendering {region[2]}x{region[3]}") as progress:
-        if _farmed(args):
-            from .farm.cluster import client, worker_count
-            from .farm.poster import render_poster
+    with _progress_bar(f"rendering {region[2]}x{region[3]}") as progress, contextlib.ExitStack() as stack:
+        from .big_render import render_streamed
 
-            with client(args.workers, args.scheduler) as farm:
-                pixels = render_poster(farm, scene, width, height, progress=progress)
-                farmed = f", tiles on {worker_count(farm)} workers"
-            written = save_png(output, pixels, scene, overwrite=args.overwrite)
-        else:
-            from .big_render import render_streamed
-
-            written = render_streamed(fractalview.default_renderer(), scene, width, height, output, target.bands(),
-                                      args.tile, args.region, args.overwrite, progress)
+        renderer, farmed = _renderer(args, stack)
+        written = render_streamed(renderer, scene, width, height, output, target.bands(), args.tile, args.region,
+                                  args.overwrite, progress)
     crop = f", region {','.join(map(str, args.region))} of {width}x{height}" if args.region else ""
     print(f"wrote {written} ({region[2]}x{region[3]}{crop}, {scene.label}{target.described}{farmed})")
     return 0
@@ -290,6 +276,20 @@ def _farm_arguments(parser, what: str) -> None:
     parser.add_argument("--scheduler", metavar="tcp://HOST:PORT",
                         help=f"render {what} on the Dask cluster at this address (its workers started with "
                         "`dask worker tcp://HOST:PORT --nthreads 1`)")
+
+
+def _renderer(args, stack):
+    """What draws render's bands, and what to say of it: this process's renderer, or the farm's workers
+    (their client closed with `stack`)."""
+    if not _farmed(args):
+        import fractalview
+
+        return fractalview.default_renderer(), ""
+    from .farm.cluster import client, worker_count
+    from .farm.poster import FarmRenderer
+
+    farm = stack.enter_context(client(args.workers, args.scheduler))
+    return FarmRenderer(farm), f", tiles on {worker_count(farm)} workers"
 
 
 def _farmed(args) -> bool:

@@ -23,6 +23,7 @@ import time
 from pathlib import Path
 
 from ..paths import scenes_dir
+from ..processes import stop
 
 WINDOW_S = 10.0  # the measure: CPU share averaged over 10 s
 SIZE = (1280, 720)
@@ -73,8 +74,7 @@ class _Display:
 
     def close(self) -> None:
         if self.process is not None:
-            self.process.terminate()
-            self.process.wait(10)
+            stop(self.process)
 
 
 class _Explorer:
@@ -122,12 +122,7 @@ class _Explorer:
         return 100.0 * (self.cpu_s() - cpu) / wall, len(self.frames()) - frames
 
     def close(self) -> None:
-        if self.process.poll() is None:
-            self.process.terminate()
-            try:
-                self.process.wait(20)
-            except subprocess.TimeoutExpired:
-                self.process.kill()
+        stop(self.process, 20)
 
 
 def measure(scene: Path) -> dict:

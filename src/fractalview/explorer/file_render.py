@@ -18,10 +18,11 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+from ..processes import stop
 from ..scene import Scene
 from ..scene_io import save_scene
 
-FORMATS = {"png": (".png", 8), "png16": (".png", 16), "exr": (".exr", None)}  # as the panel offers them
+FORMATS = {"png": (".png", 8), "png16": (".png", 16), "exr": (".exr", None), "tiff": (".tif", 8)}  # as the panel offers them
 _PERCENT = re.compile(rb"(\d{1,3})%\|")  # tqdm's bar, which the command prints on its stderr
 
 
@@ -87,13 +88,7 @@ class FileRender:
 
     def cancel(self) -> None:
         """Stop it; the command writes its file atomically, so a cancelled render leaves nothing behind."""
-        if self.process.poll() is None:
-            self.process.terminate()
-            try:
-                self.process.wait(10)
-            except subprocess.TimeoutExpired:
-                self.process.kill()
-                self.process.wait()
+        stop(self.process)
         self.result = self.result or (False, f"render to {self.output.name} cancelled")
         self._close()
 

@@ -14,7 +14,7 @@ from .file_render import FORMATS, Order
 from .widgets import flow_checkboxes
 from .style import DIM, GREEN
 
-LABELS = {"png": "PNG", "png16": "PNG 16-bit", "exr": "EXR"}
+LABELS = {"png": "PNG", "png16": "PNG 16-bit", "exr": "EXR", "tiff": "TIFF"}
 
 
 @dataclass
@@ -29,8 +29,8 @@ class RenderChoices:
 
 def draw(widgets, app, choices: RenderChoices, size: tuple[int, int], intents: list) -> None:
     imgui.separator_text("Render to file")
-    for key in FORMATS:
-        if key != next(iter(FORMATS)):
+    for key, same in zip(FORMATS, flow_checkboxes([LABELS[key] for key in FORMATS])):  # a radio button is as wide
+        if same:
             imgui.same_line()
         if imgui.radio_button(f"{LABELS[key]}##render", choices.format == key):
             choices.format = key
