@@ -14,7 +14,7 @@ import pytest
 from PIL import Image
 
 import fractalview
-from fractalview import big_render, catalog, exr_io
+from fractalview import band_files, big_render, catalog, exr_io
 from fractalview.exr_stream import FLOAT, HALF, ExrStream
 from fractalview.files import OutputError
 from fractalview.image_io import to_8bit
@@ -172,7 +172,7 @@ def test_an_exr_in_bands_and_its_crop_hold_the_whole_frames_colour_and_passes(re
     scene = with_preset(scene_of("menger"), "final")
     passes = ("depth", "normal")
     whole = exr_io.channels(renderer.render(scene, 64, 44, tile=16, aovs=True, linear=True), passes)
-    kind = big_render.ExrBands(passes)
+    kind = band_files.ExrBands(passes)
     path = big_render.render_streamed(renderer, scene, 64, 44, tmp_path / "big.exr", kind, tile=16)
     read, header = exr_channels(path)
     assert sorted(read) == sorted(whole) == ["B", "G", "R", "depth.Z", "normal.X", "normal.Y", "normal.Z"]
@@ -187,7 +187,7 @@ def test_an_exr_in_bands_and_its_crop_hold_the_whole_frames_colour_and_passes(re
 
 def test_an_interrupted_exr_resumes_from_its_checkpoint(renderer, tmp_path, small_bands):
     scene = scene_of("menger")
-    kind = big_render.ExrBands(("depth",))
+    kind = band_files.ExrBands(("depth",))
 
     def stop(done, total):
         if done == 6:
@@ -209,7 +209,7 @@ def test_an_exr_the_disk_cannot_hold_is_refused_with_the_space_it_needs(renderer
     with pytest.raises(OutputError, match=r"a 16384x9216 EXR and its checkpoint may take up to 1\.8 GB; the disk "
                                           r"has 0\.0 GB free"):
         big_render.render_streamed(renderer, scene_of("menger"), 16384, 9216, tmp_path / "poster.exr",
-                                   big_render.ExrBands())
+                                   band_files.ExrBands())
     assert list(tmp_path.iterdir()) == []
 
 
@@ -237,7 +237,7 @@ def test_a_tiff_in_bands_and_its_crop_hold_the_whole_images_pixels_and_scene(ren
     scene = with_preset(scene_of("menger"), "final")
     colour = renderer.render(scene, 64, 44, tile=16).color
     whole = to_8bit(colour) if bit_depth == 8 else (quantized(colour, 16) >> 8).astype(np.uint8)
-    kind = big_render.TiffBands(bit_depth)
+    kind = band_files.TiffBands(bit_depth)
     path = big_render.render_streamed(renderer, scene, 64, 44, tmp_path / "big.tif", kind, tile=16)
     assert (np.asarray(Image.open(path)) == whole).all()  # libtiff's reading (16 bits: Pillow keeps the high byte)
     assert fractalview.load_scene(path) == scene

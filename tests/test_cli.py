@@ -86,7 +86,7 @@ def test_list_shows_every_fractal_and_effect_with_parameters():
 
 def test_output_must_be_a_png_and_counts_positive(tmp_path):
     result = run("render", ROOT / "scenes/menger.toml", "-o", tmp_path / "x.jpg", "--size", "8x8")
-    assert result.returncode == 2 and "give it a .png or .exr name" in result.stderr
+    assert result.returncode == 2 and "give it a .png, .exr or .tif name" in result.stderr
     assert not (tmp_path / "x.jpg").exists()
     result = run("bench", "effects", "--runs", "0", "--out", tmp_path)
     assert result.returncode == 2 and "--runs: expected a whole number of at least 1" in result.stderr

@@ -1,9 +1,9 @@
 """Renders of any size in bounded memory: the image is drawn band by band (a row of tiles at a time, each
 band a Renderer.render of that region, with only the outputs the file needs) and every band is streamed
-into the file as it finishes (a PNG: png_stream.py; a tiled EXR with the passes asked for:
-exr_stream.py; a tiled TIFF, BigTIFF past 4 GB: tiff_stream.py), through a temporary file beside the output that takes its name only when complete. Peak
-memory is a band's, whatever the image's size; `region` renders one crop of the image, pixel for pixel
-what the whole image has there.
+into the file as it finishes (band_files.py: a PNG, a tiled EXR, a tiled TIFF), through a temporary file
+beside the output that takes its name only when complete. Peak memory is a band's, whatever the image's
+size; `region` renders one crop of the image, pixel for pixel what the whole image has there. The
+renderer may be the farm's (farm/poster.py FarmRenderer), which draws a band from tiles on its workers.
 
 Adaptive anti-aliasing decides per 4x4 block of the image within a tile, so bands, tiles and crops keep
 their edges on that grid (a crop is rendered over the blocks it touches, then cut): a block is never
@@ -28,95 +28,14 @@ from typing import Callable
 
 import numpy as np
 
-from . import exr_io
 from .adaptive_aa import BLOCK
-from .exr_stream import HALF, ExrStream
+from .band_files import PngBands
 from .files import OutputError, check_output, temporary_beside
-from .frame import Frame
 from .messages import shown_source
-from .png_stream import PngStream, quantized
 from .scene import Scene
-from .scene_io import EXR_SCENE_KEY, PNG_SCENE_KEY, embedded_scene_text
-from .tiff_stream import MARKER, TiffStream, needs_big
+from .scene_io import embedded_scene_text
 
 BAND_BYTES = 48 << 20  # float colour of one band, with the renderer's tile read-backs beside it
-PNG_OVERHEAD = 1.02  # worst case of zlib on incompressible rows, with the filter bytes and chunk headers
-
-
-class PngBands:
-    """A PNG of 8 or 16 bits a channel: a band kept as its quantized samples."""
-
-    def __init__(self, bit_depth: int = 8):
-        self.bit_depth = bit_depth
-        self.render_options = {"aovs": False}
-        self.identity = f"png {bit_depth}"
-
-    def keep(self, frame: Frame) -> dict[str, np.ndarray]:
-        eight = frame.color.dtype == np.uint8 and self.bit_depth == 8  # the farm's pixels, 8-bit already
-        return {"rgb": frame.color if eight else quantized(frame.color, self.bit_depth)}
-
-    def open(self, handle, width: int, height: int, text: str, tile: int):
-        return _PngWriter(PngStream(handle, width, height, self.bit_depth, [(PNG_SCENE_KEY, text)]))
-
-    def needed_bytes(self, width: int, height: int) -> int:
-        """The most the file and its checkpoint's parts can take on disk, together."""
-        raw = width * 3 * self.bit_depth // 8 * height
-        return int((width * 3 * self.bit_depth // 8 + 1) * height * PNG_OVERHEAD) + raw + 65536
-
-    def name(self, width: int, height: int) -> str:
-        return f"a {width}x{height} PNG"
-
-
-class _PngWriter:
-    """A band's samples to a stream of them (PngStream, TiffStream)."""
-
-    def __init__(self, stream):
-        self.stream = stream
-
-    def write(self, kept: dict[str, np.ndarray]) -> None:
-        self.stream.write_samples(kept["rgb"])
-
-    def close(self) -> None:
-        self.stream.close()
-
-
-class TiffBands(PngBands):
-    """A tiled TIFF of 8 or 16 bits a channel, a BigTIFF where it could pass 4 GB: kept as a PNG's band is."""
-
-    def __init__(self, bit_depth: int = 8):
-        super().__init__(bit_depth)
-        self.identity = f"tiff {bit_depth}"
-
-    def open(self, handle, width: int, height: int, text: str, tile: int):
-        return _PngWriter(TiffStream(handle, width, height, self.bit_depth, MARKER + text))
-
-    def name(self, width: int, height: int) -> str:
-        return f"a {width}x{height} {'BigTIFF' if needs_big(width, height, self.bit_depth) else 'TIFF'}"
-
-
-class ExrBands:
-    """A tiled EXR as exr_io writes one: linear half colour, the passes asked for as float layers (the
-    passes not asked for are not rendered)."""
-
-    def __init__(self, passes: tuple[str, ...] = ()):
-        self.passes = passes
-        self.render_options = {"aovs": bool(passes), "linear": True}
-        self.identity = "exr " + ",".join(passes)
-        self.types = exr_io.channel_types(passes)
-
-    def keep(self, frame: Frame) -> dict[str, np.ndarray]:
-        return exr_io.channels(frame, self.passes)
-
-    def open(self, handle, width: int, height: int, text: str, tile: int):
-        return ExrStream(handle, width, height, self.types, strings={EXR_SCENE_KEY: text})
-
-    def needed_bytes(self, width: int, height: int) -> int:
-        """The most the file and its checkpoint's parts can take on disk, together."""
-        raw = width * height * sum(2 if kind == HALF else 4 for kind in self.types.values())
-        return 2 * int(raw * PNG_OVERHEAD) + width * height // 256 + 65536  # file, parts, tile table
-
-    def name(self, width: int, height: int) -> str:
-        return f"a {width}x{height} EXR"
 
 
 def band_rows(width: int, tile: int) -> int:
@@ -159,7 +78,7 @@ def render_streamed(renderer, scene: Scene, width: int, height: int, output: str
                     tile: int = 256, region: tuple[int, int, int, int] | None = None, overwrite: bool = False,
                     progress: Callable[[int, int], None] | None = None) -> Path:
     """The scene's width x height image (or its `region`, x, y, w, h with y from the top) into output as
-    `kind` says (PngBands, ExrBands), streamed band by band. progress(tiles done, tiles in all)."""
+    `kind` says (band_files: PngBands, ExrBands, TiffBands), streamed band by band. progress(tiles done, tiles in all)."""
     output = Path(output)
     rx, ry, rw, rh = region if region is not None else (0, 0, width, height)
     if not (0 <= rx and 0 <= ry and rw >= 1 and rh >= 1 and rx + rw <= width and ry + rh <= height):
@@ -184,7 +103,7 @@ def render_streamed(renderer, scene: Scene, width: int, height: int, output: str
     if len(bands) == 1:  # one band: straight into the file, no checkpoint to leave behind
         with temporary_beside(output, overwrite) as tmp, open(tmp, "wb") as handle:
             check_space(output, rw, rh, kind)  # after the temporary: an unwritable folder is said first
-            writer = kind.open(handle, rw, rh, text, tile)
+            writer = kind.open(handle, rw, rh, text)
             writer.write(drawn(0, 0))
             writer.close()
         return output
@@ -204,7 +123,7 @@ def render_streamed(renderer, scene: Scene, width: int, height: int, output: str
         if progress:
             progress(before, total)
     with temporary_beside(output, overwrite) as tmp, open(tmp, "wb") as handle:
-        writer = kind.open(handle, rw, rh, text, tile)
+        writer = kind.open(handle, rw, rh, text)
         for index in range(len(bands)):
             kept = parts.band(index)
             if len(next(iter(kept.values()))):

@@ -30,7 +30,7 @@ class RenderOutput:
 
     def bands(self):
         """How big_render streams it."""
-        from .big_render import ExrBands, PngBands, TiffBands
+        from .band_files import ExrBands, PngBands, TiffBands
 
         return ExrBands(self.passes) if self.exr else TiffBands(self.bit_depth) if self.tiff else PngBands(self.bit_depth)
 

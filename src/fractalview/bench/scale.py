@@ -41,13 +41,14 @@ def measure(size: tuple[int, int], out: Path, quality: str = QUALITY, options=()
     """(seconds, peak bytes) of one render at this size, in a process of its own."""
     command = [sys.executable, "-m", "fractalview", "render", str(scenes_dir() / f"{SCENE}.toml"), "-o", str(out),
                "--size", f"{size[0]}x{size[1]}", "--quality", quality, "--overwrite", *options]
-    start = time.perf_counter()
-    child = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    _, status, usage = os.wait4(child.pid, 0)
-    seconds = time.perf_counter() - start
-    child.returncode = os.waitstatus_to_exitcode(status)
-    if child.returncode:
-        raise RuntimeError(f"render at {size[0]}x{size[1]} failed: {child.stderr.read().decode()[-500:]}")
+    with tempfile.TemporaryFile() as said:  # not a pipe: a render of minutes says more than a pipe holds
+        start = time.perf_counter()
+        child = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=said)
+        _, status, usage = os.wait4(child.pid, 0)
+        seconds = time.perf_counter() - start
+        if os.waitstatus_to_exitcode(status):
+            said.seek(0)
+            raise RuntimeError(f"render at {size[0]}x{size[1]} failed: {said.read().decode(errors='replace')[-500:]}")
     return seconds, usage.ru_maxrss * 1024  # kilobytes on Linux
 
 
