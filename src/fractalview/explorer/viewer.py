@@ -69,7 +69,7 @@ class Viewer:
         self._draft_of: tuple[Scene, Scene] | None = None
         self._changed_at = -math.inf
         self._warm: set[tuple] = set()  # structures compiled and drawn once (their JIT paid)
-        self._no_idle_work: tuple | None = None  # (scene, size) with no idle work left
+        self._all_warm: Scene | None = None  # a scene whose neighbours' programs are all warm
 
     def draw(self, now: float, size: tuple[int, int], scene: Scene, samples: int,
              sample_scene: Callable[[int], Scene] | None = None, screenshot=None,
@@ -157,13 +157,12 @@ class Viewer:
         scheduler is busy too: the window draws anyway, and this is asked again when it converges."""
         if not measure_effects or self.scheduler.busy or self.programs.error:
             return None
-        if self._no_idle_work == (scene, size):  # asked at every wake of a sleeping window: no 10 scenes built
-            return None
         if self.effect_costs.due(scene, size):
             return last_input + MEASURE_AFTER_S
-        if next(self._cold_neighbours(scene), None) is not None:
-            return max(self._changed_at, last_input) + PRECOMPILE_AFTER_S
-        self._no_idle_work = (scene, size)
+        if self._all_warm is not scene:  # asked at every wake of a sleeping window: the 10 scenes built once
+            if next(self._cold_neighbours(scene), None) is not None:
+                return max(self._changed_at, last_input) + PRECOMPILE_AFTER_S
+            self._all_warm = scene  # warm programs stay warm
         return None
 
     def _cold_neighbours(self, scene: Scene):
