@@ -50,8 +50,8 @@ def wait_for(condition, timeout: float, what: str, interval: float = 0.05):
         time.sleep(interval)
 
 
-QUERIES = ("search", "getdisplaygeometry", "getmouselocation", "getwindowgeometry")  # xdotool calls that send nothing
-RESTED_S = 0.5  # asleep this long after the last input sent: the explorer has read it (frames_pass)
+INPUTS = ("key", "keydown", "keyup", "type", "mousemove", "mousedown", "mouseup", "click")  # xdotool calls that send input
+RESTED_S = 1.0  # asleep this long after the last input sent (wake.AWAKE_AFTER_INPUT_S): it has read it (frames_pass)
 
 
 class XServer:
@@ -105,7 +105,7 @@ class XServer:
                                 env={**os.environ, "DISPLAY": self.display})
         if result.returncode != 0 and args[0] != "search":
             raise AssertionError(f"xdotool {' '.join(map(str, args))}: {result.stderr.strip()}")
-        if args[0] not in QUERIES:
+        if args[0] in INPUTS:
             self.last_sent = time.time()
         return result.stdout
 
@@ -141,6 +141,7 @@ class XServer:
             finished = x.wait_event(33, timeout)  # XdndFinished
             assert finished is not None, "the window never finished the drop"
             x.lib.XDestroyWindow(x.dpy, source)
+        self.last_sent = time.time()  # a drop is input too (frames_pass)
 
     def stop(self) -> None:
         stop(self.process)
@@ -285,8 +286,8 @@ class Explorer:
     def frames_pass(self, count: int = 2, timeout: float = 60) -> None:
         """Wait until the explorer has drawn `count` more frames, or has fallen asleep since it was sent
         its last input, so that it has seen what was sent. It sleeps only after a second without input
-        (explorer/wake.py), drawing frames all along, so asleep since RESTED_S after that input it has
-        read it. Input that makes no event (the pointer moved where it is) would leave it asleep:
+        (explorer/wake.py), drawing frames all along, so asleep at RESTED_S or more after that input it
+        has read it. Input that makes no event (the pointer moved where it is) would leave it asleep:
         move_pointer always makes one."""
         start, sent = self.ui()["frame"], self.x.last_sent
 

@@ -528,6 +528,7 @@ def test_watcher_sees_a_folder_made_after_it_started_and_only_glsl_files(tmp_pat
     (tmp_path / "user" / "fractals" / "notes.txt").write_text("not a shader")
     bulb = tmp_path / "user" / "fractals" / "deep" / "bulb.glsl"
     bulb.write_text("// bulb\n")
+    (tmp_path / "user" / "fractals" / "deep" / "up").symlink_to(tmp_path / "user")  # a loop, not followed
     assert watcher.changed() == [bulb]
     assert watcher.changed() == []
 

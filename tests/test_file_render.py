@@ -62,6 +62,14 @@ def test_a_cancelled_render_leaves_no_file(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
+def test_a_render_of_several_bands_cancelled_leaves_no_checkpoint_either(tmp_path):
+    """The panel never resumes (each render gets a new name): the bands kept for a resume go too."""
+    job = FileRender(scene_of("menger"), tmp_path / "poster.png", Order((4096, 4096), "draft"))
+    wait_for(lambda: (tmp_path / "poster.png.parts").is_dir() or job.poll(), 120, "the checkpoint to be started")
+    job.cancel()
+    assert list(tmp_path.iterdir()) == []
+
+
 @pytest.mark.parametrize("quality", ["nonsense"])
 def test_an_unknown_preset_fails_with_a_message(tmp_path, quality):
     written, said = finished(FileRender(scene_of("menger"), tmp_path / "x.png", Order((8, 8), quality)))

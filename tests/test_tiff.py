@@ -39,6 +39,7 @@ def test_libtiff_reads_every_sample_of_a_tiled_tiff_and_bigtiff(big, bit_depth):
     image = Image.open(io.BytesIO(data))
     assert image.size == (300, 270) and image.tag_v2[270] == MARKER + "fractal = 'menger'\n"
     assert image.tag_v2[322] == 256 and image.tag_v2[259] == 8 and image.tag_v2[258] == (bit_depth,) * 3
+    assert image.tag_v2[282] == 300 and image.tag_v2[283] == 300 and image.tag_v2[296] == 2  # 300 dpi
     read = np.asarray(image)
     # Pillow gives a 16-bit RGB TIFF as 8 bits, the high byte of each sample
     assert (read == (samples if bit_depth == 8 else (samples >> 8).astype(np.uint8))).all()
@@ -87,6 +88,15 @@ def test_a_big_endian_tiff_is_read_too_and_another_programs_description_is_no_sc
         load_scene(path)
 
 
+def test_another_programs_long_description_is_no_scene_and_ours_that_long_is_refused(tmp_path):
+    path = tmp_path / "ome.tif"
+    for text, said in (("<OME>" + "x" * (2 << 20), "this TIFF carries no fractalview scene"),
+                       (MARKER + "#" * (2 << 20), "unreadable TIFF: embedded scene is larger than 1 MB")):
+        path.write_bytes(tiff(np.zeros((16, 16, 3), np.uint8), 8, False, text))
+        with pytest.raises(SceneError, match=said):
+            load_scene(path)
+
+
 HOSTILE = {
     "cut short": (b"II*\0\x10", "the file ends inside the header"),
     "directory past the end": (b"II*\0" + struct.pack("<I", 10**6) + b"\0" * 8, "its directory at 1000000 lies outside"),
@@ -94,11 +104,12 @@ HOSTILE = {
     "description past the end": (b"II*\0" + struct.pack("<IH", 8, 1) + struct.pack("<HHII", 270, 2, 500, 10**6)
                                  + b"\0" * 4, "its ImageDescription at 1000000 runs past the end"),
     "description of a gigabyte": (b"II*\0" + struct.pack("<IH", 8, 1) + struct.pack("<HHII", 270, 2, 2**30, 30)
-                                  + b"\0" * 4, "larger than 1 MB"),
+                                  + b"\0" * 4, "its ImageDescription at 30 runs past the end"),
     "description not text": (b"II*\0" + struct.pack("<IH", 8, 1) + struct.pack("<HHII", 270, 3, 1, 0)
                              + b"\0" * 4, "ImageDescription is of type 3"),
     "description not utf-8": (b"II*\0" + struct.pack("<IH", 8, 1) + struct.pack("<HHI", 270, 2, 3) + b"\xff\xfe\0\0"
                               + b"\0" * 4, "not UTF-8"),
+    "bigtiff cut short": (b"II+\0\x08\0\0\0\x10", "the file ends inside the header"),
     "bigtiff of 4-byte offsets": (b"II+\0" + struct.pack("<HHQ", 4, 0, 16), "a BigTIFF header with offsets of 4"),
 }
 

@@ -23,6 +23,7 @@ class PngBands:
         self.bit_depth = bit_depth
         self.render_options = {"aovs": False}
         self.identity = f"png {bit_depth}"
+        self.pixel_bytes = 12  # what a band's render holds a pixel: float colour
 
     def keep(self, frame: Frame) -> dict[str, np.ndarray]:
         eight = frame.color.dtype == np.uint8 and self.bit_depth == 8  # the farm's pixels, 8-bit already
@@ -75,6 +76,7 @@ class ExrBands:
         self.passes = passes
         self.render_options = {"aovs": bool(passes), "linear": True}
         self.identity = "exr " + ",".join(passes)
+        self.pixel_bytes = 80 if passes else 24  # float colour, linear colour, and every AOV with passes
         self.types = exr_io.channel_types(passes)
 
     def keep(self, frame: Frame) -> dict[str, np.ndarray]:

@@ -35,13 +35,13 @@ from .messages import shown_source
 from .scene import Scene
 from .scene_io import embedded_scene_text
 
-BAND_BYTES = 48 << 20  # float colour of one band, with the renderer's tile read-backs beside it
+BAND_BYTES = 48 << 20  # what one band's render holds (its arrays), with the renderer's tile read-backs beside it
 
 
-def band_rows(width: int, tile: int) -> int:
-    """Rows a band takes: as many as fit BAND_BYTES of float colour, a multiple of the tile (so that the
-    banded render's tiles are the whole image's) and at least one tile."""
-    rows = max(1, BAND_BYTES // (width * 12)) // tile * tile
+def band_rows(width: int, tile: int, pixel_bytes: int = 12) -> int:
+    """Rows a band takes: as many as fit BAND_BYTES of what the render holds (pixel_bytes a pixel), a
+    multiple of the tile (so that the banded render's tiles are the whole image's) and at least one tile."""
+    rows = max(1, BAND_BYTES // (width * pixel_bytes)) // tile * tile
     return max(tile, rows)
 
 
@@ -87,7 +87,7 @@ def render_streamed(renderer, scene: Scene, width: int, height: int, output: str
         raise OutputError(f"tile {tile}: a multiple of {BLOCK} from {BLOCK} up")
     check_output(output, overwrite)  # a missing folder, a name taken: said before any band is drawn
     ax, ay, aw, ah = aligned((rx, ry, rw, rh), width, height)
-    rows = band_rows(aw, tile)
+    rows = band_rows(aw, tile, kind.pixel_bytes)
     bands = [(ay + top, min(rows, ah - top)) for top in range(0, ah, rows)]
     per_band = [-(-aw // tile) * -(-h // tile) for _, h in bands]
     total = sum(per_band)

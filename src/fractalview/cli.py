@@ -201,8 +201,8 @@ def _render(argv: list[str]) -> int:
 
     from .files import OutputError
 
-    parser = argparse.ArgumentParser(prog="fractalview render", description="Render a scene to a PNG or an EXR.")
-    parser.add_argument("scene", help="a .toml scene or a PNG or EXR that fractalview wrote")
+    parser = argparse.ArgumentParser(prog="fractalview render", description="Render a scene to a PNG, an EXR or a TIFF.")
+    parser.add_argument("scene", help="a .toml scene or a PNG, EXR or TIFF that fractalview wrote")
     parser.add_argument("-o", "--output", required=True, help="PNG, EXR or TIFF (.tif) to write (the scene is embedded)")
     parser.add_argument("--size", type=_render_size, default=(1280, 720), metavar="WxH",
                         help="default 1280x720; a PNG of any size renders in bounded memory, streamed in bands")
@@ -228,6 +228,7 @@ def _render(argv: list[str]) -> int:
     from . import load_scene
     from .presets import with_preset, with_samples
 
+    from .files import check_output
     from .messages import shown_source
     from .render_output import plan
 
@@ -246,6 +247,7 @@ def _render(argv: list[str]) -> int:
         raise OutputError(f"--region {','.join(map(str, region))}: not within the {width}x{height} image")
     if args.tile % 4:
         raise OutputError(f"--tile {args.tile}: a multiple of 4 (adaptive anti-aliasing's blocks)")
+    check_output(output, args.overwrite)  # a missing or unwritable folder: said before the farm starts
     with _progress_bar(f"rendering {region[2]}x{region[3]}") as progress, contextlib.ExitStack() as stack:
         from .big_render import render_streamed
 
@@ -259,7 +261,7 @@ def _render(argv: list[str]) -> int:
 
 def _embedded_code_argument(parser) -> None:
     parser.add_argument("--allow-embedded-code", action="store_true",
-                        help="compile the GLSL of formulas a PNG or EXR carries and this machine lacks (code from "
+                        help="compile the GLSL of formulas a PNG, EXR or TIFF carries and this machine lacks (code from "
                         "a picture runs on your GPU: only for pictures you trust)")
 
 

@@ -43,7 +43,10 @@ class ExrStream:
         self.rows = 0  # rows given to write()
         self._pending: list[np.ndarray] | None = None  # rows short of a whole row of tiles, per channel
         self._offsets: list[int] = []
-        long_names = any(len(n) > 31 for n in [*self.names, *(strings or {})])
+        names = [n.encode() for n in [*self.names, *(strings or {})]]
+        if any(len(n) > 255 or not n or b"\0" in n for n in names):
+            raise ValueError("an EXR's channel and attribute names are 1 to 255 bytes, without NUL")
+        long_names = any(len(n) > 31 for n in names)
         handle.write(MAGIC + struct.pack("<I", 2 | TILED | (LONG_NAMES if long_names else 0)))
         for name, kind, value in _header(width, height, self.names, self.types, tile, strings or {}):
             handle.write(name.encode() + b"\0" + kind.encode() + b"\0" + struct.pack("<i", len(value)) + value)
@@ -54,8 +57,10 @@ class ExrStream:
     def write(self, band: dict[str, np.ndarray]) -> None:
         """The next rows, top first: each channel's rows x width array (float). Rows short of a whole row
         of tiles wait for the next call (or the image's end)."""
+        if set(band) != set(self.names):
+            raise ValueError(f"expected channels {self.names}, got {sorted(band)}")
         rows = next(iter(band.values())).shape[0]
-        if set(band) != set(self.names) or any(a.shape != (rows, self.width) for a in band.values()):
+        if any(a.shape != (rows, self.width) for a in band.values()):
             raise ValueError(f"expected channels {self.names} of {rows} x {self.width}")
         if self.rows + rows > self.height:
             raise ValueError(f"{self.rows + rows} rows for an EXR of {self.height}")

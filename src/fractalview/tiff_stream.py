@@ -22,8 +22,9 @@ import numpy as np
 TILE = 256
 MARKER = "# fractalview scene\n"
 CLASSIC_LIMIT = 2**32 - 2**26  # past this a classic TIFF's offsets might not reach: BigTIFF
-SHORT, LONG, ASCII, LONG8 = 3, 4, 2, 16
-DEFLATE, RGB, HORIZONTAL = 8, 2, 2
+SHORT, LONG, ASCII, RATIONAL, LONG8 = 3, 4, 2, 5, 16
+DEFLATE, RGB, HORIZONTAL, INCH = 8, 2, 2, 2
+DPI = 300  # X and YResolution, which TIFF 6.0 asks of an RGB image: a print's usual density
 
 
 def needs_big(width: int, height: int, bit_depth: int, tile: int = TILE) -> bool:
@@ -90,14 +91,15 @@ class TiffStream:
         tags = [(256, LONG, [self.width]), (257, LONG, [self.height]), (258, SHORT, [self.bit_depth] * 3),
                 (259, SHORT, [DEFLATE]), (262, SHORT, [RGB])]
         tags += [(270, ASCII, description)] if description else []
-        tags += [(277, SHORT, [3]), (284, SHORT, [1]), (305, ASCII, b"fractalview\0"), (317, SHORT, [HORIZONTAL]),
+        tags += [(277, SHORT, [3]), (282, RATIONAL, [DPI, 1]), (283, RATIONAL, [DPI, 1]), (284, SHORT, [1]),
+                 (296, SHORT, [INCH]), (305, ASCII, b"fractalview\0"), (317, SHORT, [HORIZONTAL]),
                  (322, LONG, [self.tile]), (323, LONG, [self.tile]), (324, offset_type, self._offsets),
                  (325, offset_type, self._counts)]
         entries = []
         inline = 8 if self.big else 4
         for tag, kind, values in tags:  # values that do not fit their entry go first, each at an even offset
             raw = values if kind == ASCII else struct.pack(f"<{len(values)}{_FORMAT[kind]}", *values)
-            count = len(raw) if kind == ASCII else len(values)
+            count = len(raw) if kind == ASCII else len(values) // 2 if kind == RATIONAL else len(values)
             if len(raw) <= inline:
                 entries.append((tag, kind, count, raw.ljust(inline, b"\0")))
             else:
@@ -123,4 +125,4 @@ class TiffStream:
         self.handle.seek(end)
 
 
-_FORMAT = {SHORT: "H", LONG: "I", LONG8: "Q"}
+_FORMAT = {SHORT: "H", LONG: "I", RATIONAL: "I", LONG8: "Q"}  # a rational: two longs, counted as one value

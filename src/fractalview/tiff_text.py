@@ -29,10 +29,11 @@ def find_scene(handle: BinaryIO, size: int | None) -> str | None:
     if size is None:
         raise TiffTextError("its scene is at the end of the file: give the file itself, not a stream")
     handle.seek(0)
-    head = _read(handle, 16 if size >= 16 else 8, "the header")
+    head = _read(handle, 8, "the header")
     order = "<" if head[:2] == b"II" else ">"
     big = head[2:4] in (b"+\0", b"\0+")
     if big:
+        head += _read(handle, 8, "the header")
         width, zero, directory = struct.unpack(order + "HHQ", head[4:16])
         if (width, zero) != (8, 0):
             raise TiffTextError(f"a BigTIFF header with offsets of {width} bytes")
@@ -52,14 +53,16 @@ def find_scene(handle: BinaryIO, size: int | None) -> str | None:
             continue
         if kind != ASCII:
             raise TiffTextError(f"its ImageDescription is of type {kind}, not text")
-        if count > MAX_TEXT:
-            raise TiffTextError(TOO_LARGE)
         value = table[k * entry + 4 + (8 if big else 4):(k + 1) * entry]
         if count > len(value):
             (where,) = struct.unpack(order + offset, value)
             if where + count > size:
                 raise TiffTextError(f"its ImageDescription at {where} runs past the end of the file")
             handle.seek(where)
+            if count > MAX_TEXT:  # another program's long description is no scene; ours is never this long
+                if _read(handle, len(MARKER), "the ImageDescription") != MARKER.encode():
+                    return None
+                raise TiffTextError(TOO_LARGE)
             value = _read(handle, count, "the ImageDescription")
         try:
             text = value[:count].rstrip(b"\0").decode("utf-8")

@@ -11,7 +11,7 @@ import shutil
 import sys
 
 HELPERS = ("zenity", "matedialog", "qarma", "kdialog")  # what pfd looks for on Linux, in its order
-FILTERS = ["Scenes and screenshots (.toml, .png)", "*.toml *.png", "All files", "*"]
+FILTERS = ["Scenes and pictures (.toml, .png, .exr, .tif)", "*.toml *.png *.exr *.tif *.tiff", "All files", "*"]
 SCENE_FILTERS = ["Scenes (.toml)", "*.toml", "All files", "*"]
 
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -87,8 +88,10 @@ class FileRender:
         return self.result
 
     def cancel(self) -> None:
-        """Stop it; the command writes its file atomically, so a cancelled render leaves nothing behind."""
+        """Stop it. The command writes its file atomically, and the bands a big one kept to resume
+        (OUT.parts/) go too: the panel never resumes, it picks a new name each time."""
         stop(self.process)
+        shutil.rmtree(self.output.with_name(self.output.name + ".parts"), ignore_errors=True)
         self.result = self.result or (False, f"render to {self.output.name} cancelled")
         self._close()
 

@@ -50,7 +50,7 @@ class ShaderWatcher:
                 continue
             for entry in entries:
                 try:
-                    if entry.is_dir():
+                    if entry.is_dir(follow_symlinks=False):  # a link to a folder above would loop
                         folders.append(entry.path)
                     elif entry.name.endswith(".glsl"):
                         st = entry.stat()
