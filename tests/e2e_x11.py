@@ -51,7 +51,9 @@ def wait_for(condition, timeout: float, what: str, interval: float = 0.05):
 
 
 INPUTS = ("key", "keydown", "keyup", "type", "mousemove", "mousedown", "mouseup", "click")  # xdotool calls that send input
-RESTED_S = 1.0  # asleep this long after the last input sent (wake.AWAKE_AFTER_INPUT_S): it has read it (frames_pass)
+# Asleep this long after the last input was sent, the explorer has read it (frames_pass): it sleeps a whole
+# wake.AWAKE_AFTER_INPUT_S after the last input it read, which came after the moment it was sent
+RESTED_S = 0.9
 
 
 class XServer:
@@ -101,12 +103,12 @@ class XServer:
         return f"running, socket {'present' if socket.exists() else 'MISSING'}, answers: {self._answers()}"
 
     def xdotool(self, *args: str, timeout: float = 20) -> str:
+        if args[0] in INPUTS:  # before: the explorer may read the input before xdotool has exited
+            self.last_sent = time.time()
         result = subprocess.run(["xdotool", *map(str, args)], capture_output=True, text=True, timeout=timeout,
                                 env={**os.environ, "DISPLAY": self.display})
         if result.returncode != 0 and args[0] != "search":
             raise AssertionError(f"xdotool {' '.join(map(str, args))}: {result.stderr.strip()}")
-        if args[0] in INPUTS:
-            self.last_sent = time.time()
         return result.stdout
 
     def grab(self) -> np.ndarray:
@@ -120,6 +122,7 @@ class XServer:
     def drop_files(self, window: int, paths: list[Path], timeout: float = 20) -> None:
         """Drag files from a source window of ours and drop them on `window`, speaking XDND as a file
         manager does: Enter, Position, Drop, then hand over the text/uri-list when the target asks."""
+        self.last_sent = time.time()  # a drop is input too (frames_pass)
         with _Xlib(self.display) as x:
             source = x.lib.XCreateSimpleWindow(x.dpy, x.lib.XDefaultRootWindow(x.dpy), 0, 0, 1, 1, 0, 0, 0)
             selection, uri_list = x.atom("XdndSelection"), x.atom("text/uri-list")
@@ -141,7 +144,6 @@ class XServer:
             finished = x.wait_event(33, timeout)  # XdndFinished
             assert finished is not None, "the window never finished the drop"
             x.lib.XDestroyWindow(x.dpy, source)
-        self.last_sent = time.time()  # a drop is input too (frames_pass)
 
     def stop(self) -> None:
         stop(self.process)
