@@ -225,6 +225,7 @@ def test_every_effect_depth_of_field_and_anti_aliasing_are_seamless_across_tiles
     for name in sorted(set(catalog.effects()) - paired | {shadows, colouring}):
         scene = scene.with_effect(name, True)
     assert set(scene.effects) == set(catalog.effects()) - paired | {shadows, colouring}
+    scene = scene.edited("effects", "glow", {"colour": [0.2, 0.14, 0.07]})  # at its default it whites out the rest
     whole = to_8bit(renderer.render(scene, 64, 44, tile=64).color)
     path = big_render.render_png(renderer, scene, 64, 44, tmp_path / "banded.png", tile=16)
     assert (np.asarray(Image.open(path)) == whole).all()

@@ -30,7 +30,7 @@ class PngBands:
         return {"rgb": frame.color if eight else quantized(frame.color, self.bit_depth)}
 
     def open(self, handle, width: int, height: int, text: str):
-        return _PngWriter(PngStream(handle, width, height, self.bit_depth, [(PNG_SCENE_KEY, text)]))
+        return _SampleWriter(PngStream(handle, width, height, self.bit_depth, [(PNG_SCENE_KEY, text)]))
 
     def needed_bytes(self, width: int, height: int) -> int:
         """The most the file and its checkpoint's parts can take on disk, together."""
@@ -41,7 +41,7 @@ class PngBands:
         return f"a {width}x{height} PNG"
 
 
-class _PngWriter:
+class _SampleWriter:
     """A band's samples to a stream of them (PngStream, TiffStream)."""
 
     def __init__(self, stream):
@@ -62,7 +62,7 @@ class TiffBands(PngBands):
         self.identity = f"tiff {bit_depth}"
 
     def open(self, handle, width: int, height: int, text: str):
-        return _PngWriter(TiffStream(handle, width, height, self.bit_depth, MARKER + text))
+        return _SampleWriter(TiffStream(handle, width, height, self.bit_depth, MARKER + text))
 
     def name(self, width: int, height: int) -> str:
         return f"a {width}x{height} {'BigTIFF' if needs_big(width, height, self.bit_depth) else 'TIFF'}"
