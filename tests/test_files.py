@@ -217,3 +217,36 @@ def test_a_hostile_name_is_refused_or_shown_on_one_line(tmp_path):
         write_atomically(missing, b"x")
     for exc in (nul, escaped):
         assert str(exc.value).isprintable(), str(exc.value)
+
+
+def test_a_killed_writers_temporary_is_removed_by_the_next_write(tmp_path):
+    import subprocess
+    import sys
+
+    gone = subprocess.Popen([sys.executable, "-c", "pass"])
+    gone.wait()  # a pid no process has now (reaped)
+    stale = tmp_path / f".out.png.{gone.pid}-0123abcd.tmp"
+    alive = tmp_path / f".out.png.{os.getppid()}-0123abcd.tmp"  # a writer still running: kept
+    other = tmp_path / ".someone-else.tmp"  # not a name this module makes: kept
+    for path in (stale, alive, other):
+        path.write_bytes(b"half a render")
+    write_atomically(tmp_path / "new.png", b"data")
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted([alive.name, other.name, "new.png"])
+
+
+def test_a_write_refused_by_the_file_size_limit_names_the_file(tmp_path, capsys):
+    import resource
+
+    from fractalview import cli
+    from conftest import ROOT
+
+    out = tmp_path / "out.png"
+    soft, hard = resource.getrlimit(resource.RLIMIT_FSIZE)
+    resource.setrlimit(resource.RLIMIT_FSIZE, (2048, hard))
+    try:
+        status = cli.main(["render", str(ROOT / "scenes/menger.toml"), "-o", str(out), "--size", "64x36"])
+    finally:
+        resource.setrlimit(resource.RLIMIT_FSIZE, (soft, hard))
+    assert status == 2
+    assert capsys.readouterr().err.strip() == f"fractalview: error: {out}: cannot write: File too large"
+    assert list(tmp_path.iterdir()) == []  # nor its temporary

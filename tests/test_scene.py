@@ -7,7 +7,7 @@ from fractalview import catalog
 from fractalview.image_io import save_png
 from fractalview.scene import SceneError, scene_from_dict
 from fractalview.scene_io import load_scene, save_scene, scene_from_toml, scene_to_toml
-from conftest import fractal_names, scene_of
+from conftest import ROOT, fractal_names, scene_of
 
 MINIMAL = 'fractal = "mandelbulb"\n'
 
@@ -30,7 +30,7 @@ def test_omitted_values_take_declared_defaults():
     (MINIMAL + '[params]\npower = nan', r"m.toml: \[params\] power: expected a finite number"),
     (MINIMAL + '[params]\npower = inf', r"m.toml: \[params\] power: expected a finite number"),
     (MINIMAL + '[camera]\nposition = [0, 0]', r"m.toml: \[camera\] position: expected a list of 3"),
-    (MINIMAL + '[camera]\nposition = [0, 0, 0]', r"m.toml: \[camera\] target: must differ from position"),
+    (MINIMAL + '[camera]\nposition = [0, 0, 0]', r"m.toml: \[camera\] target: must differ from the position"),
     (MINIMAL + '[camera]\nup = [0, 0, 1]\nposition = [0, 0, 3]', r"\[camera\] up: must not be parallel"),
     (MINIMAL + '[camera]\nfov = 180', r"\[camera\] fov: 180.0 is above the maximum 170"),
     (MINIMAL + '[quality]\nnormals = "sobel"', r"\[quality\] normals: expected one of tetra, central"),
@@ -107,6 +107,31 @@ def test_camera_edits_are_checked():
     scene = scene_from_toml(MINIMAL, "m")
     with pytest.raises(SceneError, match=r"\[camera\] 'zoom': unknown key"):
         scene.with_camera(zoom=2.0)
-    with pytest.raises(SceneError, match=r"\[camera\] target: must differ from position"):
+    with pytest.raises(SceneError, match=r"\[camera\] target: must differ from the position"):
         scene.with_camera(target=scene.camera["position"])
     assert scene.with_camera(fov=30).camera["fov"] == 30.0
+
+
+@pytest.mark.parametrize("op, suggested", [("union", "smooth_union"), ("intersect", "smooth_intersect")])
+def test_k_on_a_plain_operator_names_those_that_take_it(op, suggested):
+    objects = [{"shape": "sphere"}, {"shape": "box", "op": op, "k": 0.3}]
+    with pytest.raises(SceneError) as caught:
+        scene_from_dict({"objects": objects}, "s.toml")
+    message = str(caught.value)
+    takers = sorted(name for name, unit in catalog.nodes("operator").items() if unit.param("k"))
+    assert f"{op} takes no k" in message and f'op = "{suggested}"' in message
+    assert all(name in message for name in takers) and "unknown key" not in message
+
+
+def test_a_hybrid_is_described_by_its_chain():
+    scene = load_scene(ROOT / "scenes/hybrid_mandelbox_twice_mandelbulb.toml")
+    assert scene.described == "hybrid mandelbox + mandelbox + mandelbulb"
+    assert scene.label == "mandelbox"  # file names and bookmarks keep the word
+    assert load_scene(ROOT / "scenes/menger.toml").described == "menger"
+
+
+@pytest.mark.parametrize("offset", [1e-30, 1e-12, 0.0])
+def test_a_degenerate_view_is_refused_where_the_scene_is_made(offset):
+    scene = load_scene(ROOT / "scenes/menger.toml")
+    with pytest.raises(SceneError, match=r"\[camera\] target: must differ from the position"):
+        scene.with_camera(target=tuple(c + offset for c in scene.camera["position"]))

@@ -40,7 +40,7 @@ def test_a_new_fractal_is_in_the_catalogue_the_list_and_renders_as_it_stands(fol
     assert source == user / "fractals" / "my_sponge.glsl" and scene_file == user / "scenes" / "my_sponge.toml"
     assert "my_sponge" in catalog.fractals() and catalog.is_users("my_sponge")
     assert [p.key for p in catalog.fractals()["my_sponge"].params] == ["iterations", "scale", "hole"]
-    assert cli.main(["list"]) == 0 and "my_sponge: my_sponge: your own fractal" in capsys.readouterr().out
+    assert cli.main(["list"]) == 0 and "my_sponge: your own fractal" in capsys.readouterr().out
     assert lit(renderer.render(fractalview.load_scene(scene_file), 64, 40))
 
 
@@ -53,7 +53,7 @@ def test_a_new_shape_renders_as_an_object(folders, renderer):
 def test_a_folder_of_fractalview_path_adds_its_formulas(folders, renderer):
     _, extra = folders
     create("fractal", "far_sponge", root=extra)
-    assert catalog.fractals()["far_sponge"].help.startswith("far_sponge:")
+    assert catalog.fractals()["far_sponge"].help.startswith("your own fractal")
     scene = fractalview.load_scene(extra / "scenes" / "far_sponge.toml").edited("params", "iterations", 2)
     assert lit(renderer.render(scene, 64, 40))
 

@@ -1,4 +1,4 @@
-// @fractal "NAME: your own fractal (to start from: a sponge of folds, scaled about a corner)"
+// @fractal "your own fractal (to start from: a sponge of folds, scaled about a corner)"
 // What the DE is, and why its step factor is what it is: the distance to the unit box in the folded
 // space, divided by scale^n. abs() and the sorting swaps are reflections (1-Lipschitz) and the scaling is
 // undone exactly, so the DE is a lower bound of the distance to the set: step factor 1.

@@ -1,4 +1,4 @@
-// @shape exact=true "NAME: your own shape (to start from: a box with rounded edges)"
+// @shape exact=true "your own shape (to start from: a box with rounded edges)"
 // What the DE is: the exact signed distance to a box of half extents size, grown by round (negative
 // inside). A shape's DE must be a lower bound of the distance; say exact=false in the header where it is
 // only that. `fractalview check THIS_FILE` measures it. The contract in full is shaders/CONTRACT.md,

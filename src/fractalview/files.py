@@ -14,6 +14,7 @@ import contextlib
 import errno
 import functools
 import os
+import re
 import stat
 from pathlib import Path
 from typing import Iterator
@@ -64,9 +65,17 @@ def temporary_beside(path: str | os.PathLike, overwrite: bool = False) -> Iterat
     try:
         yield tmp
         publish(tmp, path, overwrite)
-    except BaseException:
+    except BaseException as exc:
         tmp.unlink(missing_ok=True)
+        if _is_write_error(exc, tmp):  # the disk, a quota or RLIMIT_FSIZE refused the data: name the output
+            raise OutputError(f"{shown_source(path)}: cannot write: {exc.strerror}") from None
         raise
+
+
+def _is_write_error(exc: BaseException, tmp: Path) -> bool:
+    """An error of writing into tmp: a write() carries no file name, an open() of tmp carries tmp's."""
+    return (isinstance(exc, OSError) and exc.strerror is not None
+            and exc.filename in (None, str(tmp), tmp))
 
 
 def publish(tmp: str | os.PathLike, path: str | os.PathLike, overwrite: bool = False) -> Path:
@@ -110,11 +119,13 @@ def _checked_folder(path: Path, overwrite: bool) -> Path:
 
 
 def _create_temporary(path: Path, folder: Path) -> tuple[int, Path]:
-    """A new file .NAME.TOKEN.tmp in folder, NAME cut short so the temporary name is never too long.
+    """A new file .NAME.PID-TOKEN.tmp in folder, NAME cut short so the temporary name is never too long.
 
-    Mode 0o666 lets the umask decide, as for any new file; the name matches .*.tmp, how leftovers are found."""
+    Mode 0o666 lets the umask decide, as for any new file; the name matches .*.tmp, how leftovers are found,
+    and carries the writer's pid, so that what a killed writer left is removed by the next one here."""
+    remove_leftovers(folder)
     for _ in range(100):
-        tmp = folder / f".{path.name[:TMP_STEM]}.{os.urandom(4).hex()}.tmp"
+        tmp = folder / f".{path.name[:TMP_STEM]}.{os.getpid()}-{os.urandom(4).hex()}.tmp"
         try:
             return os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_CLOEXEC, 0o666), tmp
         except FileExistsError:
@@ -122,6 +133,36 @@ def _create_temporary(path: Path, folder: Path) -> tuple[int, Path]:
         except OSError as exc:
             raise OutputError(f"{shown_source(path)}: cannot write in {shown_source(folder)}: {exc.strerror}") from None
     raise OutputError(f"{shown_source(path)}: cannot write in {shown_source(folder)}: no free temporary name")
+
+
+@functools.cache
+def remove_leftovers(folder: Path) -> None:
+    """Delete the temporary files in folder of writers that are gone (SIGKILL, a power cut leaves them;
+    anything else deletes its own), once a process a folder. Only names this module makes are touched."""
+    try:
+        entries = [entry.name for entry in os.scandir(folder) if entry.name.startswith(".")]
+    except OSError:
+        return
+    for name in entries:
+        match = _TEMPORARY.fullmatch(name)
+        if match and not _alive(int(match["pid"])):
+            with contextlib.suppress(OSError):
+                os.unlink(folder / name)
+
+
+_TEMPORARY = re.compile(r"\..+\.(?P<pid>[0-9]{1,10})-[0-9a-f]{8}\.tmp", re.DOTALL)
+
+
+def _alive(pid: int) -> bool:
+    if pid == os.getpid():
+        return True
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except (PermissionError, OverflowError):
+        return True  # another user's process, or no pid at all: not ours to judge
+    return True
 
 
 def _keep_mode(path: Path, tmp: Path) -> None:

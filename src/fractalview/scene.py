@@ -7,7 +7,6 @@ Every value is checked on the way in; a problem is one line naming the file and 
 
 from __future__ import annotations
 
-import math
 import re
 from dataclasses import dataclass, replace
 from typing import Any, Mapping
@@ -85,6 +84,14 @@ class Scene:
     def label(self) -> str:
         """What the scene shows, in a word: its fractal, or "objects" (window titles, file names)."""
         return self.fractal or "objects"
+
+    @property
+    def described(self) -> str:
+        """What the scene shows, for a person: a hybrid names its chain of formulas, slot by slot."""
+        if self.hybrid is None:
+            return self.label
+        chain = [self.fractal] + [slot["formula"] for slot in self.hybrid["slots"][1:]]
+        return "hybrid " + " + ".join(chain)
 
     def to_dict(self) -> dict[str, Any]:
         """Plain data (lists, not tuples) for TOML; scene_from_dict(to_dict()) == self."""
@@ -323,12 +330,9 @@ def _effects(given: Any, source: str) -> dict[str, dict[str, Any]]:
 
 
 def _check_camera(camera: Mapping[str, Any], source: str) -> None:
-    forward = [t - p for t, p in zip(camera["target"], camera["position"])]
-    length = math.sqrt(sum(c * c for c in forward))
-    if length == 0.0:
-        raise SceneError(f"{source}: [camera] target: must differ from position")
-    up = camera["up"]
-    cross = (up[1] * forward[2] - up[2] * forward[1], up[2] * forward[0] - up[0] * forward[2],
-             up[0] * forward[1] - up[1] * forward[0])
-    if math.sqrt(sum(c * c for c in cross)) <= 1e-9 * length * math.sqrt(sum(c * c for c in up)):
-        raise SceneError(f"{source}: [camera] up: must not be parallel to the view direction (or zero)")
+    from .camera_frame import FrameError, check_view
+
+    try:
+        check_view(camera["position"], camera["target"], camera["up"])
+    except FrameError as exc:
+        raise SceneError(f"{source}: [camera] {exc.key}: {exc}") from None

@@ -17,7 +17,7 @@ from typing import BinaryIO
 
 import tomli_w
 
-from . import exr_text, png_text, tiff_text
+from . import exr_text, png_text, tiff_text, toml_text
 from .files import write_atomically
 from .messages import shown_source
 from .scene import Scene, SceneError, scene_from_dict
@@ -29,7 +29,7 @@ MAX_SCENE = png_text.MAX_TEXT  # a scene is a few KB; one limit for a file and f
 
 
 def scene_to_toml(scene: Scene) -> str:
-    return tomli_w.dumps(scene.to_dict())
+    return toml_text.dumps(scene.to_dict())
 
 
 def embedded_scene_text(scene: Scene) -> str:
@@ -97,7 +97,7 @@ def save_scene(scene: Scene, path: str | os.PathLike, overwrite: bool = False) -
     """Write the scene as TOML; a formula it named by a path is named so again, from path's folder."""
     from .scene_formulas import relink
 
-    return write_atomically(path, tomli_w.dumps(relink(scene.to_dict(), Path(path))).encode(), overwrite)
+    return write_atomically(path, toml_text.dumps(relink(scene.to_dict(), Path(path))).encode(), overwrite)
 
 
 def _opened(path: Path) -> BinaryIO:

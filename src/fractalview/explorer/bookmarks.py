@@ -16,8 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Mapping
 
-import tomli_w
-
+from .. import toml_text
 from ..messages import shown_name
 from ..files import write_atomically
 from ..scene import CAMERA, SceneError, checked_camera
@@ -85,7 +84,7 @@ class Bookmarks:
             return
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
-            text = tomli_w.dumps({"bookmark": [b.to_dict() for b in self.items]})
+            text = toml_text.dumps({"bookmark": [b.to_dict() for b in self.items]})
             write_atomically(self.path, text.encode(), overwrite=True)
             self.problem = ""
         except Exception as exc:  # an unwritable file must not end the session
