@@ -1,4 +1,6 @@
-"""The OpenGL context: the caller's current one (the explorer's window), else a headless EGL one."""
+"""The OpenGL context: the caller's current one (the explorer's window), else a headless one: EGL where the
+system has it (Linux, no display needed), else the platform's own standalone context (WGL on Windows, CGL
+on macOS, GLX on a Linux without libEGL), which is moderngl's default."""
 
 from __future__ import annotations
 
@@ -27,13 +29,18 @@ def headless_context() -> moderngl.Context:
 
 
 def new_headless_context() -> moderngl.Context:
-    """A headless EGL context of its own, current on this thread (a farm worker's render thread)."""
+    """A headless context of its own, current on this thread (a farm worker's render thread)."""
     try:
         context = moderngl.create_context(standalone=True, backend="egl", require=330)
-    except Exception as exc:
-        raise ContextError(
-            f"cannot create a headless OpenGL context through EGL ({exc}); on Debian install "
-            "libegl1 libegl-mesa0 libgl1-mesa-dri libgles2 (scripts/install-system-deps.sh)") from None
+    except Exception as egl:
+        try:
+            context = moderngl.create_context(standalone=True, require=330)
+        except Exception as native:
+            raise ContextError(
+                f"cannot create a headless OpenGL 3.3 context: through EGL ({egl}), nor the platform's own "
+                f"({native}); on Debian install libegl1 libegl-mesa0 libgl1-mesa-dri libgles2 "
+                "(scripts/install-system-deps.sh)") from None
     if "softpipe" in context.info.get("GL_RENDERER", "").lower():
-        raise ContextError("EGL gave Mesa's softpipe, 100x slower than llvmpipe; refusing to render with it")
+        raise ContextError("the headless context is Mesa's softpipe, 100x slower than llvmpipe; refusing to "
+                           "render with it")
     return context
