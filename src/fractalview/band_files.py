@@ -1,6 +1,7 @@
 """The files a big render streams into (big_render.py), one class a kind: which outputs a band is rendered
-with, what of it is kept (in the checkpoint too) as the file stores it, the stream that writes it, and
-the most the file and its checkpoint can take on disk."""
+with, what of it is kept (in the checkpoint too) as the file stores it, the stream that writes it (with
+the scene and the render record beside the pixels), what the record says of the kind (render_record.py),
+and the most the file and its checkpoint can take on disk."""
 
 from __future__ import annotations
 
@@ -10,8 +11,9 @@ from . import exr_io
 from .exr_stream import HALF, ExrStream
 from .frame import Frame
 from .png_stream import PngStream, quantized
+from .render_record import EXR_KEY, PNG_KEY
 from .scene_io import EXR_SCENE_KEY, PNG_SCENE_KEY
-from .tiff_stream import MARKER, TiffStream, needs_big
+from .tiff_stream import MARKER, RECORD_MARKER, TiffStream, needs_big
 
 PNG_OVERHEAD = 1.02  # worst case of zlib on incompressible rows, with the filter bytes and chunk headers
 
@@ -23,14 +25,16 @@ class PngBands:
         self.bit_depth = bit_depth
         self.render_options = {"aovs": False}
         self.identity = f"png {bit_depth}"
+        self.recorded = {"bit_depth": bit_depth}
         self.pixel_bytes = 12  # what a band's render holds a pixel: float colour
 
     def keep(self, frame: Frame) -> dict[str, np.ndarray]:
         eight = frame.color.dtype == np.uint8 and self.bit_depth == 8  # the farm's pixels, 8-bit already
         return {"rgb": frame.color if eight else quantized(frame.color, self.bit_depth)}
 
-    def open(self, handle, width: int, height: int, text: str):
-        return _SampleWriter(PngStream(handle, width, height, self.bit_depth, [(PNG_SCENE_KEY, text)]))
+    def open(self, handle, width: int, height: int, text: str, record: str):
+        texts = [(PNG_SCENE_KEY, text), (PNG_KEY, record)]
+        return _SampleWriter(PngStream(handle, width, height, self.bit_depth, texts))
 
     def needed_bytes(self, width: int, height: int) -> int:
         """The most the file and its checkpoint's parts can take on disk, together."""
@@ -61,8 +65,9 @@ class TiffBands(PngBands):
         super().__init__(bit_depth)
         self.identity = f"tiff {bit_depth}"
 
-    def open(self, handle, width: int, height: int, text: str):
-        return _SampleWriter(TiffStream(handle, width, height, self.bit_depth, MARKER + text))
+    def open(self, handle, width: int, height: int, text: str, record: str):
+        return _SampleWriter(TiffStream(handle, width, height, self.bit_depth, MARKER + text,
+                                        record=RECORD_MARKER + record))
 
     def name(self, width: int, height: int) -> str:
         return f"a {width}x{height} {'BigTIFF' if needs_big(width, height, self.bit_depth) else 'TIFF'}"
@@ -76,14 +81,15 @@ class ExrBands:
         self.passes = passes
         self.render_options = {"aovs": bool(passes), "linear": True}
         self.identity = "exr " + ",".join(passes)
+        self.recorded = {"passes": list(passes)}
         self.pixel_bytes = 80 if passes else 24  # float colour, linear colour, and every AOV with passes
         self.types = exr_io.channel_types(passes)
 
     def keep(self, frame: Frame) -> dict[str, np.ndarray]:
         return exr_io.channels(frame, self.passes)
 
-    def open(self, handle, width: int, height: int, text: str):
-        return ExrStream(handle, width, height, self.types, strings={EXR_SCENE_KEY: text})
+    def open(self, handle, width: int, height: int, text: str, record: str):
+        return ExrStream(handle, width, height, self.types, strings={EXR_SCENE_KEY: text, EXR_KEY: record})
 
     def needed_bytes(self, width: int, height: int) -> int:
         """The most the file and its checkpoint's parts can take on disk, together."""

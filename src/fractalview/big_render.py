@@ -1,8 +1,9 @@
 """Renders of any size in bounded memory: the image is drawn band by band (a row of tiles at a time, each
 band a Renderer.render of that region, with only the outputs the file needs) and every band is streamed
 into the file as it finishes (band_files.py: a PNG, a tiled EXR, a tiled TIFF), through a temporary file
-beside the output that takes its name only when complete. Peak memory is a band's, whatever the image's
-size; `region` renders one crop of the image, pixel for pixel what the whole image has there. The
+beside the output that takes its name only when complete, with the scene and the record of the render
+(render_record.py: size, region, the file's settings) beside the pixels. Peak memory is a band's,
+whatever the image's size; `region` renders one crop of the image, pixel for pixel what the whole image has there. The
 renderer may be the farm's (farm/poster.py FarmRenderer), which draws a band from tiles on its workers.
 
 Adaptive anti-aliasing decides per 4x4 block of the image within a tile, so bands, tiles and crops keep
@@ -32,6 +33,7 @@ from .adaptive_aa import BLOCK
 from .band_files import PngBands
 from .files import OutputError, check_output, temporary_beside
 from .messages import shown_source
+from .render_record import record_text
 from .scene import Scene
 from .scene_io import embedded_scene_text
 
@@ -92,6 +94,7 @@ def render_streamed(renderer, scene: Scene, width: int, height: int, output: str
     per_band = [-(-aw // tile) * -(-h // tile) for _, h in bands]
     total = sum(per_band)
     text = embedded_scene_text(scene)
+    record = record_text(width, height, region, kind.recorded)  # so that the picture renders again as it is
 
     def drawn(index: int, before: int) -> dict[str, np.ndarray]:
         top, h = bands[index]
@@ -103,7 +106,7 @@ def render_streamed(renderer, scene: Scene, width: int, height: int, output: str
     if len(bands) == 1:  # one band: straight into the file, no checkpoint to leave behind
         with temporary_beside(output, overwrite) as tmp, open(tmp, "wb") as handle:
             check_space(output, rw, rh, kind)  # after the temporary: an unwritable folder is said first
-            writer = kind.open(handle, rw, rh, text)
+            writer = kind.open(handle, rw, rh, text, record)
             writer.write(drawn(0, 0))
             writer.close()
         return output
@@ -123,7 +126,7 @@ def render_streamed(renderer, scene: Scene, width: int, height: int, output: str
         if progress:
             progress(before, total)
     with temporary_beside(output, overwrite) as tmp, open(tmp, "wb") as handle:
-        writer = kind.open(handle, rw, rh, text)
+        writer = kind.open(handle, rw, rh, text, record)
         for index in range(len(bands)):
             kept = parts.band(index)
             if len(next(iter(kept.values()))):

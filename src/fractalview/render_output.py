@@ -1,5 +1,7 @@
 """What `fractalview render -o` writes: a PNG or a tiled TIFF of 8 or 16 bits a channel, or an EXR of
-linear colour with passes as layers. Every choice is checked before the render, so a mistake costs nothing and is one line."""
+linear colour with passes as layers. Every choice is checked before the render, so a mistake costs nothing and is one line.
+A picture given as the scene lends its record (render_record.py) to the choices not made: its bit depth
+to a PNG or a TIFF, its passes to an EXR."""
 
 from __future__ import annotations
 
@@ -9,6 +11,10 @@ from pathlib import Path
 from . import passes as pass_names
 from .files import OutputError
 from .messages import shown_source
+
+TYPE_CHECKING = False
+if TYPE_CHECKING:
+    from .render_record import Record
 
 SUFFIXES = (".png", ".exr", ".tif", ".tiff")
 
@@ -35,8 +41,10 @@ class RenderOutput:
         return ExrBands(self.passes) if self.exr else TiffBands(self.bit_depth) if self.tiff else PngBands(self.bit_depth)
 
 
-def plan(output: str, bit_depth: str | None = None, passes: str | None = None, farmed: bool = False) -> RenderOutput:
-    """The output named by -o, --bit-depth and --passes (None: not given); OutputError if they do not fit."""
+def plan(output: str, bit_depth: str | None = None, passes: str | None = None, farmed: bool = False,
+         record: Record | None = None) -> RenderOutput:
+    """The output named by -o, --bit-depth and --passes (None: not given, then the record's; "none": no
+    passes); OutputError if they do not fit."""
     path = Path(output)
     suffix = path.suffix.lower()
     if suffix not in SUFFIXES:
@@ -52,10 +60,17 @@ def plan(output: str, bit_depth: str | None = None, passes: str | None = None, f
         raise OutputError(f"{shown_source(output)}: --passes needs an .exr output; a {'TIFF' if tiff else 'PNG'} "
                           "holds colour only")
     try:
-        chosen = pass_names.parse(passes) if passes is not None else ()
+        chosen = () if passes in (None, "none") else pass_names.parse(passes)
     except ValueError as exc:
         raise OutputError(f"--passes: {exc}") from None
+    if exr and passes is None and record is not None:
+        chosen = record.passes() or ()
     depth = int(bit_depth or 8)
+    if not exr and bit_depth is None and record is not None:
+        depth = record.bit_depth() or 8
+        if farmed and depth == 16 and not tiff:
+            raise OutputError(f"{record.source}: was rendered at 16 bits a channel and the farm assembles 8-bit "
+                              "PNGs only: give --bit-depth 8 to farm it, or render without --workers and --scheduler")
     if farmed and (exr or tiff or depth == 16):
         raise OutputError(f"{shown_source(output)}: the farm assembles 8-bit PNGs only; render a 16-bit PNG, "
                           "an EXR or a TIFF without --workers and --scheduler")

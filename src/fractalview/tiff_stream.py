@@ -8,7 +8,9 @@ By the TIFF 6.0 specification and the BigTIFF extension (libtiff's): little-endi
 42 (BigTIFF: 43, offsets of 8 bytes) and the first directory's offset; tiles are whole, those at the
 right and bottom edges padded; each value of a tag too long for its entry is stored apart at an even
 offset. The description starts with the line MARKER, a TOML comment, so that the text is the scene
-and another program's description is not taken for one (tiff_text.py reads it back).
+and another program's description is not taken for one (tiff_text.py reads it back). The record of how
+the picture was rendered (render_record.py) is tag RECORD_TAG's text, after RECORD_MARKER: a tag of the
+private range (65000 to 65535, free to use unregistered), so the marker tells ours from another's.
 """
 
 from __future__ import annotations
@@ -21,6 +23,7 @@ import numpy as np
 
 TILE = 256
 MARKER = "# fractalview scene\n"
+RECORD_TAG, RECORD_MARKER = 65000, "# fractalview render\n"
 CLASSIC_LIMIT = 2**32 - 2**26  # past this a classic TIFF's offsets might not reach: BigTIFF
 SHORT, LONG, ASCII, RATIONAL, LONG8 = 3, 4, 2, 5, 16
 DEFLATE, RGB, HORIZONTAL, INCH = 8, 2, 2, 2
@@ -35,15 +38,15 @@ def needs_big(width: int, height: int, bit_depth: int, tile: int = TILE) -> bool
 
 class TiffStream:
     def __init__(self, handle: BinaryIO, width: int, height: int, bit_depth: int = 8, description: str = "",
-                 tile: int = TILE, big: bool | None = None, level: int = 6):
+                 tile: int = TILE, big: bool | None = None, level: int = 6, record: str = ""):
         """handle must be seekable: the header's offset to the directory is written last. big: BigTIFF
-        (None: where the file could pass 4 GB)."""
+        (None: where the file could pass 4 GB). record: the text of tag RECORD_TAG (none if empty)."""
         if bit_depth not in (8, 16):
             raise ValueError(f"a TIFF here has 8 or 16 bits a sample, got {bit_depth!r}")
         if not (1 <= width < 2**32 and 1 <= height < 2**32) or tile % 16 or tile < 16:
             raise ValueError(f"a TIFF of {width}x{height} in tiles of {tile} (a multiple of 16)")
         self.handle, self.width, self.height, self.bit_depth = handle, width, height, bit_depth
-        self.tile, self.level, self.description = tile, level, description
+        self.tile, self.level, self.description, self.record = tile, level, description, record
         self.big = needs_big(width, height, bit_depth, tile) if big is None else big
         self.rows = 0
         self._dtype = np.dtype("<u2") if bit_depth == 16 else np.dtype(np.uint8)
@@ -95,6 +98,7 @@ class TiffStream:
                  (296, SHORT, [INCH]), (305, ASCII, b"fractalview\0"), (317, SHORT, [HORIZONTAL]),
                  (322, LONG, [self.tile]), (323, LONG, [self.tile]), (324, offset_type, self._offsets),
                  (325, offset_type, self._counts)]
+        tags += [(RECORD_TAG, ASCII, self.record.encode() + b"\0")] if self.record else []  # tags in order
         entries = []
         inline = 8 if self.big else 4
         for tag, kind, values in tags:  # values that do not fit their entry go first, each at an even offset
