@@ -8,7 +8,8 @@ shape or an effect.
 Fractals and shapes also come from the user's folders (paths.formula_roots: $XDG_DATA_HOME/fractalview
 and FRACTALVIEW_PATH, each with fractals/ and shapes/), under the same contract: a user's file is included
 as if it were in shaders/, and its messages name its own path. A name given twice is an error naming both
-files, so a user's file never shadows a shipped one unseen.
+files, so a user's file never shadows a shipped one unseen; only a file a scene names by its path (register)
+stands before a user folder's file of its name, as the scene said which one it means.
 """
 
 from __future__ import annotations
@@ -33,9 +34,7 @@ def _units(folder: str, kind: str) -> dict[str, Unit]:
     roots = [shaders_dir()] + (list(formula_roots()) if folder in USER_FOLDERS else [])
     listed = [(root, path) for root in roots
               for path in (sorted((root / folder).glob("*.glsl")) if (root / folder).is_dir() else ())]
-    listed += [(path.parent, path) for path in _registered.get(folder, {}).values()
-               if path.is_file() and path.resolve() not in {p.resolve() for _, p in listed}]  # a scene's own
-    for root, path in listed:
+    for root, path in _with_registered(listed, folder):
         if path.stem in where:
             raise CatalogError(f"{kind} {path.stem!r} is given twice, by {where[path.stem]} and by {path}: "
                                "rename one of them")
@@ -48,16 +47,32 @@ def _units(folder: str, kind: str) -> dict[str, Unit]:
     return units
 
 
+def _with_registered(listed: list[tuple[Path, Path]], folder: str) -> list[tuple[Path, Path]]:
+    """listed (root, file) with the files scenes named by their paths, each in place of a user folder's
+    file of its name; a shipped file of its name stays, and so the clash is refused."""
+    named = _registered.get(folder, {})
+    kept = [(root, path) for root, path in listed
+            if root == shaders_dir() or named.get(path.stem, path.resolve()) == path.resolve()]
+    there = {path.resolve() for _, path in kept}
+    return kept + [(path.parent, path) for path in named.values() if path.is_file() and path not in there]
+
+
 def register(kind_folder: str, path: Path) -> str:
     """A formula file a scene names by its path (scene_formulas.py): listed from now on under its stem,
-    as a user's file. The stem, or CatalogError where another file has it."""
+    as a user's file, before a user folder's file of that name. The stem, or CatalogError where another
+    file a scene named, or a shipped one, has it (and then the catalogue stays as it was)."""
     path = Path(path).resolve()
     known = _registered[kind_folder].get(path.stem)
     if known is not None and known != path:
         raise CatalogError(f"{path.stem!r} is given twice, by {known} and by {path}: rename one of them")
     _registered[kind_folder][path.stem] = path
     reload()
-    (fractals if kind_folder == "fractals" else lambda: nodes("shape"))()  # a clash shows now
+    try:
+        (fractals if kind_folder == "fractals" else lambda: nodes("shape"))()  # a clash shows now
+    except CatalogError:
+        del _registered[kind_folder][path.stem]  # not listed: the rest of the session keeps its catalogue
+        reload()
+        raise
     return path.stem
 
 

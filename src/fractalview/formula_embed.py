@@ -7,6 +7,11 @@ loading a scene whose formula is known here only from the picture needs allow() 
 --allow-embedded-code, the explorer's "Run its code?"), and without it fails in one line saying why. A
 formula this machine has under the same name is used as it is here. An allowed one is written to
 $XDG_CACHE_HOME/fractalview/embedded/HASH/ and read from there for the rest of the session.
+
+A farm task carries the same table (carried()), for workers that need not share the client's files: a
+worker uses each formula as sent (use_sent), before any of its own of that name. It asks no consent: the
+client did where one was due (a picture's code needs --allow-embedded-code there, the user's own files
+none), and a Dask worker runs what its client sends.
 """
 
 from __future__ import annotations
@@ -19,6 +24,7 @@ from typing import Any
 
 from . import catalog
 from .declarations import DeclarationError, parse_unit
+from .files import OutputError, write_atomically
 from .paths import add_session_root
 from .scene import Scene, SceneError
 
@@ -96,7 +102,38 @@ def _entry(name: str, entry: Any, source: str) -> tuple[str, str]:
     return entry["kind"], entry["source"]
 
 
+def use_sent(table: dict[str, Any], source: str) -> None:
+    """A farm worker's: the formulas a task carries (carried() on the client), kept in the cache and
+    registered as a scene's own files are, so that each stands before this machine's of that name and
+    the worker composes the client's shader. Nothing changes where each is here as sent already (the
+    last task's, or a worker in the client's own process)."""
+    sent = [(name, *_entry(name, entry, source)) for name, entry in sorted(table.items())]
+    if all(_source_here(name, kind) == text for name, kind, text in sent):
+        return
+    catalog.forget_registered()  # the last job's: a worker's catalogue holds one job's formulas
+    catalog.reload()
+    for name, kind, text in sent:
+        catalog.register(FOLDERS[kind], _kept(name, kind, text, source))
+
+
+def _source_here(name: str, kind: str) -> str | None:
+    """The text of the user's formula this catalogue has under that name, if it has one."""
+    (catalog.fractals if kind == "fractal" else lambda: catalog.nodes("shape"))()  # lists the user's files
+    if not catalog.is_users(name, FOLDERS[kind]):
+        return None
+    try:
+        return Path(catalog.shown_path(f"{FOLDERS[kind]}/{name}.glsl")).read_text()
+    except OSError:
+        return None
+
+
 def _install(name: str, kind: str, text: str, source: str) -> None:
+    add_session_root(_kept(name, kind, text, source).parents[1])
+    catalog.reload()
+
+
+def _kept(name: str, kind: str, text: str, source: str) -> Path:
+    """The formula's file in the cache (HASH/FOLDER/NAME.glsl), its declarations read first."""
     try:
         parse_unit(text, kind, name, f"<{source} [{KEY}.{name}]>")  # its declarations, before it joins the catalogue
     except DeclarationError as exc:
@@ -107,11 +144,12 @@ def _install(name: str, kind: str, text: str, source: str) -> None:
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         if not path.is_file() or path.read_text() != text:
-            path.write_text(text)
+            write_atomically(path, text.encode(), overwrite=True)  # two workers here may keep it at once
+    except OutputError as exc:
+        raise SceneError(f"{source}: cannot keep its {kind} {name}: {exc}") from None
     except OSError as exc:
         raise SceneError(f"{source}: cannot keep its {kind} {name} in {root}: {exc.strerror}") from None
-    add_session_root(root)
-    catalog.reload()
+    return path
 
 
 def _used(scene: Scene) -> set[tuple[str, str]]:

@@ -1,8 +1,9 @@
 """Formulas a scene file names by their path: `fractal = "./my_bulb.glsl"`, or `fractal = ...` and
 `shape = ...` in [[objects]] and `formula = ...` in [[hybrid.slots]], a file beside the scene or anywhere
 (relative to the scene's folder, or absolute). Loading registers each such file with the catalogue
-under its stem, as a user's formula (catalog.register); saving writes the path again, relative to the
-folder the scene is saved in, so the scene and its file can move together.
+under its stem, as a user's formula that stands before a user folder's file of that name (catalog.register);
+saving writes the path again, relative to the folder the scene is saved in, so the scene and its file can
+move together.
 """
 
 from __future__ import annotations
@@ -32,7 +33,10 @@ def resolve(data: dict[str, Any], scene_file: Path) -> dict[str, Any]:
         path = path if path.is_absolute() else folder / path
         if not path.is_file():
             raise SceneError(f"{scene_file}: {key} = {value!r}: no such file ({path})")
-        return catalog.register(FOLDERS[key], path)
+        try:
+            return catalog.register(FOLDERS[key], path)
+        except catalog.CatalogError as exc:  # it names both files; the scene is what the user opened
+            raise SceneError(f"{scene_file}: {key} = {value!r}: {exc}") from None
 
     return _mapped(data, lambda key, value: named(key, value) if is_path(value) else value)
 

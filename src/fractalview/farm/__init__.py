@@ -5,8 +5,9 @@
     cluster.py   a client on a local cluster of N worker processes, or on a cluster already running
     stream.py    tasks submitted a window ahead, results handed back in order, a failure by its number
 
-A task is (plain scene, size, region, the samples' scenes) -> 8-bit pixels; scenes travel as their TOML
-text, so a worker rebuilds exactly the scene the client has (TOML keeps every float as repr writes it)
-and the output is byte for byte what the in-process path writes. Dask schedules, retries, moves the
-data and reruns the tasks of a worker that died.
+A task is (plain scene, size, region, the samples' scenes, the user's formulas they use) -> 8-bit
+pixels; scenes travel as their TOML text and formulas as their source (formula_embed.carried), so a
+worker with none of the client's files rebuilds exactly the scene the client has (TOML keeps every float
+as repr writes it) and the output is byte for byte what the in-process path writes. Dask schedules,
+retries, moves the data and reruns the tasks of a worker that died.
 """

@@ -36,12 +36,14 @@ class FarmRenderer:
                region: tuple[int, int, int, int] | None = None, **outputs) -> Frame:
         """Region (x, y, w, h; y from the top) of the width x height image; its colour as 8-bit pixels.
         progress(done, total) counts as a render in tiles of `tile` would, for big_render's bar."""
+        from ..formula_embed import carried
         from ..scene_io import scene_to_toml
 
         x0, y0, w, h = region if region is not None else (0, 0, width, height)
         parts = [(x0 + x, y0 + y, pw, ph) for x, y, pw, ph in regions(w, h, self.tile)]
-        text, key = scene_to_toml(scene), shader_key(scene)
-        tasks = ((i, render_pixels, (text, width, height, part, None, key)) for i, part in enumerate(parts))
+        text, key, formulas = scene_to_toml(scene), shader_key(scene), carried(scene)
+        tasks = ((i, render_pixels, (text, width, height, part, None, key, formulas))
+                 for i, part in enumerate(parts))
         image = np.zeros((h, w, 3), np.uint8)
         counted = -(-w // tile) * -(-h // tile)
         stream = in_order(self.client, tasks, window(self.client), task_resources(self.client))

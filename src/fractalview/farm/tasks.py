@@ -3,7 +3,8 @@ programs compiled once) for all its tasks, on one thread of its own: a GL contex
 thread that made it, and a Dask worker may run tasks on several threads (--nthreads), so every render
 goes through that one thread, one at a time.
 
-A task takes its scenes as TOML text and gives back 8-bit sRGB pixels (image_io.to_8bit, as the
+A task takes its scenes as TOML text, with the user's formulas they use (formula_embed.carried: the
+workers need not have the client's files), and gives back 8-bit sRGB pixels (image_io.to_8bit, as the
 in-process path writes them): a quarter of the float colour's bytes to move, and the same bytes after.
 """
 
@@ -24,16 +25,18 @@ class OtherShaders(RuntimeError):
 
 
 def render_pixels(scene_toml: str, width: int, height: int, region: tuple[int, int, int, int] | None = None,
-                  sample_tomls: tuple[str, ...] | None = None, shader_key: str | None = None) -> np.ndarray:
+                  sample_tomls: tuple[str, ...] | None = None, shader_key: str | None = None,
+                  formulas: dict[str, dict[str, str]] | None = None) -> np.ndarray:
     """The 8-bit pixels (h, w, 3) of `region` (x, y, w, h; default all) of the width x height image of
     the scene; sample_tomls: each AA sample's scene (motion blur), else every sample draws the scene.
     shader_key: the client's shader_build.fragment_source(scene).key, which this worker's must equal,
-    so that a worker with other shaders (another version) fails its tasks rather than rendering else."""
+    so that a worker with other shaders (another version) fails its tasks rather than rendering else.
+    formulas: formula_embed.carried(scene), each used as sent (formula_embed.use_sent)."""
     global _thread
     with _lock:
         if _thread is None:
             _thread = ThreadPoolExecutor(max_workers=1, thread_name_prefix="fractalview-render")
-    return _thread.submit(_render, scene_toml, width, height, region, sample_tomls, shader_key).result()
+    return _thread.submit(_render, scene_toml, width, height, region, sample_tomls, shader_key, formulas).result()
 
 
 def shader_key(scene) -> str:
@@ -42,8 +45,9 @@ def shader_key(scene) -> str:
     return fragment_source(scene).key
 
 
-def _render(scene_toml: str, width: int, height: int, region, sample_tomls, expected_key) -> np.ndarray:
+def _render(scene_toml: str, width: int, height: int, region, sample_tomls, expected_key, formulas) -> np.ndarray:
     from ..context import new_headless_context
+    from ..formula_embed import use_sent
     from ..image_io import to_8bit
     from ..renderer import Renderer
     from ..scene_io import scene_from_toml
@@ -52,6 +56,8 @@ def _render(scene_toml: str, width: int, height: int, region, sample_tomls, expe
     if _renderer is None:
         _renderer = Renderer(new_headless_context())
 
+    if formulas is not None:
+        use_sent(formulas, "<farm task>")
     scene = scene_from_toml(scene_toml, "<farm task>")
     if expected_key is not None and shader_key(scene) != expected_key:
         raise OtherShaders("this worker composes another shader for the scene than the client: install the "
