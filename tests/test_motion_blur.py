@@ -235,7 +235,21 @@ def test_a_shutter_with_one_sample_says_it_blurs_nothing(tmp_path):
     path.write_text(SCENE.replace("aa = 8", "aa = 1"))
     result = run("animate", path, "-o", f"{tmp_path / 'frames'}/", "--size", f"{W}x{H}", "--frames", "0:1")
     assert result.returncode == 0, result.stderr
-    assert "blurs nothing with one sample a frame" in result.stderr
+    assert result.stderr.count("blurs nothing with one sample a frame") == 1, result.stderr
+    assert ", shutter" not in result.stdout  # the summary does not claim a blur the note denies
+    assert animate.BLUR_KEY not in Image.open(tmp_path / "frames" / "frame_00000.png").text
+
+
+def test_a_shutter_with_one_sample_keeps_the_frames_of_no_shutter_and_back(tmp_path):
+    """One sample is the frame at its time, blurred or not: one decision, so a run with --shutter keeps
+    the frames of a run without it (and back), where it said it blurs nothing and then refused them."""
+    path, folder = tmp_path / "blur.toml", tmp_path / "frames"
+    path.write_text(SCENE.replace("aa = 8", "aa = 1"))
+    args = ("animate", path, "-o", f"{folder}/", "--size", f"{W}x{H}", "--frames", "0:2")
+    for shutter in ("0", "0.5", "0"):
+        result = run(*args, "--shutter", shutter)
+        assert result.returncode == 0, result.stderr
+    assert "2 already there" in result.stdout and "wrote 0 frames" in result.stdout
 
 
 # --- the benchmark ---------------------------------------------------------------------------------

@@ -15,7 +15,8 @@ embeds, the scene at the frame's time (the shutter's centre: `fractalview render
 frame unblurred). A blurred frame's PNG carries a second text chunk, BLUR_KEY: the shutter, the fps, the
 sample count and a digest of every sample's scene. Resuming keeps a frame only if that chunk is what this
 run would write (none when it renders without blur), so a frame of another shutter, frame rate or motion
-around the frame's time is refused or, with overwrite, rendered again.
+around the frame's time is refused or, with overwrite, rendered again. A frame of one sample a pixel is not
+blurred whatever the shutter (Job.blurs, the one decision): it is the frame at its time, and kept as such.
 
 plan() checks everything the user gave before any frame is rendered; run() renders and writes.
 """
@@ -73,14 +74,22 @@ class Job:
 
         return self._with_quality(scene_at(self.scene, self.times[index]))
 
+    def blurs(self, frame: Scene) -> bool:
+        """Whether a frame of this job is blurred (frame: its frame_scene, for its samples): an open
+        shutter and more than one sample, decided once for the render, the PNG's record and the CLI."""
+        from .adaptive_aa import most_samples
+        from .animation import blurs
+
+        return blurs(self.scene.animation, most_samples(frame.quality))
+
     def frame_samples(self, index: int, frame: Scene) -> Callable[[int], Scene] | None:
         """Motion blur: the scene of each of frame `index`'s samples, at its time while the shutter is
-        open, the quality preset over it; None when the shutter is 0 (every sample draws the frame).
-        frame: frame_scene(index), which is sample 0's (at the frame's time itself)."""
+        open, the quality preset over it; None for a frame that is not blurred (every sample draws the
+        frame). frame: frame_scene(index), which is sample 0's (at the frame's time itself)."""
         from .adaptive_aa import most_samples
         from .animation import sample_scenes
 
-        if not self.scene.animation.shutter:
+        if not self.blurs(frame):
             return None
         at = sample_scenes(self.scene, self.times[index], most_samples(frame.quality))
         return functools.cache(lambda k: frame if k == 0 else self._with_quality(at(k)))
@@ -282,6 +291,7 @@ def _pixels(job: Job, todo, client) -> Iterator[tuple[int, object, float, float]
     from .adaptive_aa import most_samples
     from .farm.stream import in_order
     from .farm.tasks import render_pixels, shader_key
+    from .formula_embed import carried
     from .scene_io import scene_to_toml
 
     def tasks():
@@ -289,7 +299,7 @@ def _pixels(job: Job, todo, client) -> Iterator[tuple[int, object, float, float]
             samples = tuple(scene_to_toml(sample_scene(k)) for k in range(most_samples(scene.quality))) \
                 if sample_scene else None
             yield index, render_pixels, (scene_to_toml(scene), job.width, job.height, None, samples,
-                                         shader_key(scene))
+                                         shader_key(scene), carried(scene))
 
     last = time.perf_counter()
     for index, pixels in in_order(client, tasks(), window(client), task_resources(client)):
@@ -336,7 +346,8 @@ def _write_frames(job: Job, progress: ProgressCallback | None, on_frame: FrameCa
                 continue
             if not job.overwrite:
                 raise OutputError(f"{shown_source(path)}: {problem}, not frame {index} of this scene "
-                                  f"(t = {job.times[index]:g} s, {job.width}x{job.height}{_shutter(job)}); "
+                                  f"(t = {job.times[index]:g} s, {job.width}x{job.height}"
+                                  f"{_shutter(job, sample_scene)}); "
                                   "pass --overwrite to replace it")
         todo.append((index, scene, sample_scene, path))
     scenes = {index: (scene, sample_scene, path) for index, scene, sample_scene, path in todo}
@@ -357,8 +368,8 @@ def _write_frames(job: Job, progress: ProgressCallback | None, on_frame: FrameCa
     return result
 
 
-def _shutter(job: Job) -> str:
-    return f", shutter {job.scene.animation.shutter:g}" if job.scene.animation.shutter else ""
+def _shutter(job: Job, sample_scene: Callable[[int], Scene] | None) -> str:
+    return f", shutter {job.scene.animation.shutter:g}" if sample_scene else ""
 
 
 def _other_frame(path: Path, scene: Scene, record: str | None, job: Job) -> str | None:

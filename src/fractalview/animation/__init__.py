@@ -62,13 +62,14 @@ The API: scene_at(scene, t); frame_times(scene), t = i / fps for the duration * 
 animation_of(scene) (or scene.animation): duration, fps, frame_count, shutter, keys, periodic ... or None
 for a still scene, for which scene_at gives the scene itself and frame_times [0.0];
 sample_times(animation, t, samples), each sample's time, and sample_scenes(scene, t, samples), sample k's
-scene, for Renderer.render(..., sample_scene=...).
+scene, for Renderer.render(..., sample_scene=...); blurs(animation, samples), whether such a frame is blurred
+at all (an open shutter and more than one sample).
 """
 
 from .evaluate import animation_of, frame_times, scene_at
 from .model import Animation, Key, Periodic
 from .parse import animation_from_data
-from .shutter import sample_scenes, sample_times
+from .shutter import blurs, sample_scenes, sample_times
 
-__all__ = ["Animation", "Key", "Periodic", "animation_from_data", "animation_of", "frame_times", "sample_scenes",
-           "sample_times", "scene_at"]
+__all__ = ["Animation", "Key", "Periodic", "animation_from_data", "animation_of", "blurs", "frame_times",
+           "sample_scenes", "sample_times", "scene_at"]

@@ -32,10 +32,17 @@ def offset(sample: int) -> float:
     return (0.5 + sample * GOLDEN) % 1.0 - 0.5
 
 
+def blurs(animation: Animation | None, samples: int) -> bool:
+    """Whether a frame of `samples` samples a pixel at most is blurred: the one decision, for the render,
+    what its PNG records and what the CLI says. An open shutter with one sample is no blur: sample 0 is
+    at the frame's time, so that frame is the frame without a shutter, pixel for pixel."""
+    return animation is not None and animation.shutter > 0.0 and samples > 1
+
+
 def sample_times(animation: Animation | None, t: float, samples: int) -> list[float]:
-    """The time of each of a frame's samples k = 0 .. samples - 1: all t without an animation or with
-    shutter 0, else spread over [t - s/2, t + s/2], s = shutter / fps, sample 0 at t."""
-    if animation is None or animation.shutter == 0.0:
+    """The time of each of a frame's samples k = 0 .. samples - 1: all t where it does not blur (no
+    animation, shutter 0, one sample), else spread over [t - s/2, t + s/2], s = shutter / fps, sample 0 at t."""
+    if not blurs(animation, samples):
         return [t] * samples
     open_for = animation.shutter / animation.fps
     return [t + open_for * offset(k) for k in range(samples)]
