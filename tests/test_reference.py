@@ -95,3 +95,12 @@ def test_double_precision_de_agrees_at_least_as_well(renderer, name):
     assert np.abs(double - expected).max() <= max(np.abs(single - expected).max(), 1e-7)
     frame = renderer.render(scene.edited("quality", "precision", "double"), 32, 18)
     assert np.abs(frame.color - renderer.render(scene, 32, 18).color).mean() < 0.01
+
+
+def test_the_sierpinski_tetrahedrons_folded_distance_is_that_to_all_four_faces():
+    """The shader's route (one fold, three faces) against the plain one (four faces, no fold)."""
+    from fractalview.reference import sierpinski
+
+    points = np.random.default_rng(7).uniform(-3.0, 3.0, (20000, 3))
+    np.testing.assert_allclose(sierpinski.tetrahedron(points), sierpinski.tetrahedron_by_all_faces(points),
+                               rtol=1e-12, atol=1e-12)

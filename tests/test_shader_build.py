@@ -28,7 +28,6 @@ def test_each_effect_changes_the_source_and_only_when_on(effect):
     off = fragment_source(bare())
     on = fragment_source(bare().with_effect(effect, True))
     assert on.key != off.key
-    assert f"FX_{effect.upper()}" in on.defines and f"FX_{effect.upper()}" not in off.defines
     marker = f"shaders/effects/{effect}.glsl"
     assert marker in on.composed.files and marker not in off.composed.files
     for param in catalog.effects()[effect].params:

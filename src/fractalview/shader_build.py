@@ -45,12 +45,9 @@ class FragmentSource:
 
 
 def structural_defines(scene) -> dict[str, None]:
-    """The #defines a scene implies: FX_<EFFECT> for each effect, <SECTION>_<OPTION>_<CHOICE> for options.
-    No file in shaders/ reads FX_<EFFECT> (the core calls effects through stage hooks: stage_defines);
-    it stays so that `bench scenes --baseline` can draw from a shaders/ folder older than the hooks."""
+    """The #defines a scene's options imply: <SECTION>_<OPTION>_<CHOICE> (effects join through the stage
+    hooks: stage_defines)."""
     defines: dict[str, None] = {}
-    for name in sorted(scene.effects):
-        defines[f"FX_{name.upper()}"] = None
     for section_name, unit in catalog.sections().items():
         values = getattr(scene, section_name)
         if values is None:  # an optional section the scene does not have

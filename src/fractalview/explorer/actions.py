@@ -294,7 +294,7 @@ class Actions:
             self.message = "a screenshot is already being rendered"
             return
         w, h = self.area_size  # the picture beside the panel, as shown
-        size, samples = (w * scale, h * scale), self.shot_samples
+        size, samples = (w * scale, h * scale), self.samples
         converged = self.viewer.shows(self.shown, size) and self.scheduler.accumulated == samples
         if converged and not self.programs.error:
             self._write_screenshot(self.view.read_accumulation(), screenshots.shot_scene(self.shown, samples))

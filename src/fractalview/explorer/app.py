@@ -268,8 +268,6 @@ class App(Actions):
     def samples(self) -> int:
         return max(int(self.scene.quality["aa"]), self.still_samples)
 
-    shot_samples = samples
-
     @property
     def shown(self) -> Scene:
         """The scene drawn: the app's at the timeline's time (the app's own when it does not move)."""

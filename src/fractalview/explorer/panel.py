@@ -282,7 +282,7 @@ class Panel:
                 fields.scale = scale
             self.widgets.record(f"shot.{scale}x")
         w, h = app.area_size
-        imgui.text_colored(DIM, f"{w * fields.scale}x{h * fields.scale}, {app.shot_samples} sample{'s' if app.shot_samples != 1 else ''}, "
+        imgui.text_colored(DIM, f"{w * fields.scale}x{h * fields.scale}, {app.samples} sample{'s' if app.samples != 1 else ''}, "
                                 f"into {app.settings.screenshots}/")
         if self.widgets.button("Save screenshot (P)", "button.screenshot2"):
             intents.append(("screenshot", fields.scale))

@@ -75,13 +75,5 @@ class UndoStack(Generic[T]):
         self.current = self._future.pop()
         return self.current
 
-    @property
-    def can_undo(self) -> bool:
-        return bool(self._past)
-
-    @property
-    def can_redo(self) -> bool:
-        return bool(self._future)
-
     def __len__(self) -> int:
         return len(self._past) + 1 + len(self._future)

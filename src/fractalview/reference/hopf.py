@@ -68,11 +68,5 @@ def de(points: np.ndarray, params: Mapping[str, Any]) -> np.ndarray:
     return d - float(params["radius"])
 
 
-def nearest_fibre(points: np.ndarray, params: Mapping[str, Any]) -> np.ndarray:
-    """Index (from 1, band-major) of the nearest fibre: what the shader leaves in orbit.iterations."""
-    p = np.asarray(points, np.float64).reshape(-1, 3)
-    return 1 + np.argmin([circle_distance(p, *f) for f in fibres(params)], axis=0)
-
-
 def inside(points: np.ndarray, params: Mapping[str, Any]) -> np.ndarray:
     return de(points, params) <= 0.0

@@ -49,10 +49,6 @@ def _fold(p: np.ndarray) -> np.ndarray:
     return p
 
 
-def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    return np.einsum("ij,ij->i", a, b) if a.ndim == 2 and b.ndim == 2 else (a * b).sum(-1)
-
-
 def triangle_distance(p: np.ndarray, a, b, c) -> np.ndarray:
     """Unsigned distance from each row of p to the triangle abc (Quilez's udTriangle, as in the shader)."""
     a, b, c = (np.asarray(v, np.float64) for v in (a, b, c))
