@@ -24,7 +24,7 @@ Material material_at(vec3 p) {
 #ifdef SCENE_MATERIALS
     return scene_material(p);
 #else
-    return Material(colouring_base, colouring_accent, lighting_specular);
+    return Material(colouring_base, colouring_accent, lighting_specular, colouring_reflectivity);
 #endif
 }
 

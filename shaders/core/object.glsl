@@ -7,6 +7,7 @@ uniform float object_scale;
 uniform vec3 object_base;
 uniform vec3 object_accent;
 uniform float object_specular;
+uniform float object_reflectivity;
 uniform float object_id; // the object's number in the scene, depth first from 0, hidden ones counted
 
 // A point in the object's own space. Distances there are object_scale times too small: the builder
@@ -16,7 +17,7 @@ vec3 object_local(vec3 p) {
 }
 
 Material object_material() {
-    return Material(object_base, object_accent, object_specular);
+    return Material(object_base, object_accent, object_specular, object_reflectivity);
 }
 
 // The radius of a sphere about the parent's origin holding an object of local bound r (negative:

@@ -1,21 +1,29 @@
-// @effect stage=after_shade marches=true "One-bounce mirror reflections, mixed in by strength and a Fresnel term (Schlick)"
+// @effect stage=after_shade marches=true "One-bounce mirror reflections of the surfaces with a reflectivity, by it and a Fresnel term (Schlick)"
+// Mirrors belong to materials: an object's material.reflectivity ([colouring] reflectivity for a one-fractal
+// scene and for objects without a material), default 0, blended where a smooth operator joins two. The mix
+// is strength x reflectivity x F, Schlick's F = f0 + (1 - f0)(1 - cos)^5: reflectivity x f0 head-on and
+// reflectivity at grazing angles. Where that is 0 (every surface of a scene that gives no reflectivity)
+// the pixel is left as it was and no ray is marched.
 // From the hit, the mirrored ray is marched once with the core's march(). What it meets gets the scene's
-// surface colour (its material, and a surface_colour effect's colouring), the sun without shadows and the
-// sky's ambient light without occlusion: no further bounce, no shadow ray, no AO, no extra lights there.
-// A ray that meets nothing shows the sky. The mix is strength x F, Schlick's F = f0 + (1 - f0)(1 - cos)^5,
-// so the reflection is strength x f0 head-on and strength at grazing angles. marches=true: the cone
-// pre-pass, whose start distances hold for the camera's rays only, is left out where this is on.
-uniform float reflections_strength; // @param min=0 max=1 default=0.3 "How much of the mirror image is mixed in at grazing angles"
+// surface colour (its material, and a surface_colour effect's colouring), the sun without shadows, the
+// sky's ambient light without occlusion and the scene's [[lights]] as the camera's hits get them (their
+// shadow rays where they cast shadows): no further bounce, no AO there. A ray that meets nothing shows
+// the sky. marches=true: the cone pre-pass, whose start distances hold for the camera's rays only, is
+// left out where this is on.
+uniform float reflections_strength; // @param min=0 max=1 default=1 "The share of each surface's reflectivity mirrored (1: as the materials say)"
 uniform float reflections_f0;       // @param min=0 max=1 default=0.25 "Reflectance head-on as a share of the grazing one (Schlick's F0; 1: a plain mirror, no Fresnel)"
 
-// A surface_colour effect's function may come later in the program than this file.
+// A surface_colour effect's function may come later in the program than this file, and so do the lights.
 STAGE_SURFACE_COLOUR_PROTOTYPES
+#ifdef LIGHTS
+vec3 lights_shade(Hit h, vec3 n, vec3 view, vec3 albedo, float specular_strength);
+#endif
 
 vec3 reflections_after_shade(vec3 colour, Hit h, vec3 n, vec3 rd) {
     float facing = clamp(dot(n, -rd), 0.0, 1.0);
     float m = 1.0 - facing, m2 = m * m;
     float fresnel = reflections_f0 + (1.0 - reflections_f0) * (m2 * m2 * m);
-    float amount = reflections_strength * fresnel;
+    float amount = reflections_strength * g_material.reflectivity * fresnel;
     if (amount <= 0.0) return colour;
     // Leave the surface as shadow rays do, by twice the hit epsilon along the normal (the hit is within
     // one of it, on either side), and never into it: a normal that misses the view a little at a grazing
@@ -32,6 +40,11 @@ vec3 reflections_after_shade(vec3 colour, Hit h, vec3 n, vec3 rd) {
         g_material = material_at(vec3(bounce.p));
         vec3 albedo = STAGE_SURFACE_COLOUR(g_material.base, bounce, bn);
         seen = shade(albedo, g_material.specular, bn, -r, 1.0, 1.0);
+#ifdef LIGHTS
+        Hit along = bounce;
+        along.t = h.t + bounce.t; // shadow rays sized for the whole path's footprint, as the normal is
+        seen += lights_shade(along, bn, -r, albedo, g_material.specular);
+#endif
         g_material = kept;
     } else {
         seen = sky(r);

@@ -160,7 +160,8 @@ def uniforms(objects: tuple[SceneObject, ...], colouring, lighting) -> dict[str,
 
     values: dict[str, Any] = {}
     visible = _visible(objects)
-    scene_material = {"base": colouring["base"], "accent": colouring["accent"], "specular": lighting["specular"]}
+    scene_material = {"base": colouring["base"], "accent": colouring["accent"], "specular": lighting["specular"],
+                      "reflectivity": colouring["reflectivity"]}
     inherited = {id(o): scene_material for o in visible}  # a member without a material takes its group's
     for (prefix, obj, _), number in zip(_layout(visible, lambda o: _visible(o.objects))[0], _numbers(objects)):
         material = obj.material or inherited[id(obj)]
@@ -173,6 +174,7 @@ def uniforms(objects: tuple[SceneObject, ...], colouring, lighting) -> dict[str,
         values[f"{prefix}_id"] = float(number)
         values[f"{prefix}_base"], values[f"{prefix}_accent"] = tuple(material["base"]), tuple(material["accent"])
         values[f"{prefix}_specular"] = float(material["specular"])
+        values[f"{prefix}_reflectivity"] = float(material["reflectivity"])
         unit = obj.unit()
         if unit is not None:
             _put(values, f"{prefix}f", unit.params, obj.params)
