@@ -1,6 +1,7 @@
 """One-bounce reflections (shaders/effects/reflections.glsl): compiled in only when asked for, changing
-surface pixels only, mirroring what stands on a ground plane, mixed by strength and Schlick's Fresnel
-term, finite on grazing rays; the cone pre-pass steps aside for it."""
+surface pixels only, mirroring what stands on a ground plane, mixed by strength x reflectivity and
+Schlick's Fresnel term, finite on grazing rays; the cone pre-pass steps aside for it. Each surface's own
+reflectivity: tests/test_reflectivity.py."""
 
 from __future__ import annotations
 
@@ -16,9 +17,21 @@ SIZE = (32, 18)
 BLACK_SKY = {"sky_zenith": [0.0, 0.0, 0.0], "sky_horizon": [0.0, 0.0, 0.0], "ambient": 0.0}
 
 
+def mirrors_everywhere(data):
+    """Every surface a full mirror (reflectivity 1: [colouring]'s, and every material's), so that the
+    effect's strength alone scales the mirror image."""
+    def shiny(objects):
+        for entry in objects:
+            if "material" in entry:
+                entry["material"] = {**entry["material"], "reflectivity": 1.0}
+            shiny(entry.get("objects", []))
+    shiny(data.get("objects", []))
+    return {**data, "colouring": {**data.get("colouring", {}), "reflectivity": 1.0}}
+
+
 def with_reflections(scene, **params):
-    return scene.with_effect("reflections", True) if not params else \
-        scene_from_dict({**scene.to_dict(), "effects": {**scene.to_dict()["effects"], "reflections": params}}, "<test>")
+    data = mirrors_everywhere(scene.to_dict())
+    return scene_from_dict({**data, "effects": {**data["effects"], "reflections": params}}, "<test>")
 
 
 def mirror_scene(camera_z=1.2, **reflections):
@@ -31,6 +44,7 @@ def mirror_scene(camera_z=1.2, **reflections):
             "quality": {"max_distance": 40.0, "epsilon": 0.05}}
     if reflections:
         data["effects"] = {"reflections": reflections}
+        data["objects"][0]["material"]["reflectivity"] = 1.0  # the ground is the mirror
     return scene_from_dict(data, "<test>")
 
 

@@ -46,7 +46,10 @@ def test_scene_shows_its_fractal_lit_against_the_sky(renderer, name):
 @pytest.mark.parametrize("name", fractal_names())
 def test_each_effect_renders_and_changes_the_picture(renderer, name, effect):
     off = renderer.render(bare(name), W, H)
-    frame = renderer.render(bare(name).with_effect(effect, True), W, H)
+    on = bare(name).with_effect(effect, True)
+    if effect == "reflections":  # it mirrors what has a reflectivity: nothing does by default
+        on = on.edited("colouring", "reflectivity", 0.5)
+    frame = renderer.render(on, W, H)
     assert_finite_frame(frame)
     assert np.array_equal(frame.hit, off.hit), "an effect must not move the surface"
     assert np.abs(frame.color - off.color).max() > 0.02, f"{effect} changed nothing"

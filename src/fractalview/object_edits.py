@@ -116,7 +116,8 @@ def set_material(scene: Scene, path: str, own: bool) -> Scene:
     if own:
         colouring = data.get("colouring", {})
         members[index]["material"] = {"base": colouring.get("base"), "accent": colouring.get("accent"),
-                                      "specular": data.get("lighting", {}).get("specular")}
+                                      "specular": data.get("lighting", {}).get("specular"),
+                                      "reflectivity": colouring.get("reflectivity")}
         members[index]["material"] = {k: v for k, v in members[index]["material"].items() if v is not None}
     else:
         members[index].pop("material", None)

@@ -8,7 +8,7 @@
     k = 0.3                          # the operator's parameters sit beside op
     deform = [{ type = "twist", rate = 0.5 }]     # applied in order, after the domain operations
     domain = [{ type = "repeat", spacing = [3, 3, 3] }]
-    material = { base = [0.8, 0.2, 0.2] }
+    material = { base = [0.8, 0.2, 0.2], reflectivity = 0.5 }   # reflectivity: for the reflections effect
     hidden = false                   # a hidden object is not in the compiled program
 
 Every node's parameters are declared in its GLSL file (shaders/shapes, operators, deform, domain); the
@@ -35,6 +35,8 @@ MATERIAL = Unit("section", "material", "<engine>", "An object's colours (else th
     Param("base", "vec3", (0.85, 0.55, 0.3), 0.0, 1.0, help="Surface colour"),
     Param("accent", "vec3", (0.2, 0.45, 0.8), 0.0, 1.0, help="Second colour of the palette"),
     Param("specular", "float", 0.4, 0.0, 2.0, help="Specular strength"),
+    Param("reflectivity", "float", 0.0, 0.0, 1.0,
+          help="How much of a mirror it is, times a Fresnel term, with the reflections effect on (0: none)"),
 ))
 FORMULAS = ("fractal", "shape")  # what a leaf object is made of
 OBJECT_KEYS = FORMULAS + ("params", "transform", "op", "deform", "domain", "material", "hidden", "objects")
@@ -131,6 +133,7 @@ def _object(entry: Any, source: str, where: str, first: bool) -> SceneObject:
         raise SceneError(f"{source}: {where} op: the first object has nothing before it to {op_name} with")
     op_unit = operators[op_name]
     op_keys = tuple(p.key for p in op_unit.params)
+    _no_other_operators_key(entry, OBJECT_KEYS + op_keys, op_name, operators, source, where)
     no_unknown(entry, OBJECT_KEYS + op_keys, source, where)
     missing = [k for k in op_keys if k not in entry]
     if missing:
@@ -145,6 +148,17 @@ def _object(entry: Any, source: str, where: str, first: bool) -> SceneObject:
         kind, name, params, table(entry, "transform", TRANSFORM.params, f"{source}: {where}"), op_name, op_params,
         _modifiers(entry.get("deform", []), "deform", source, where),
         _modifiers(entry.get("domain", []), "domain", source, where), material, hidden, objects)
+
+
+def _no_other_operators_key(entry: Mapping[str, Any], known: tuple[str, ...], op_name: str,
+                            operators: Mapping[str, Unit], source: str, where: str) -> None:
+    """A parameter of other operators given to this one (k on a plain union): name those that take it."""
+    for key in entry:
+        takers = [name for name, unit in operators.items() if key not in known and unit.param(key) is not None]
+        if takers:
+            nearest = next((name for name in takers if name.endswith(op_name)), takers[0])  # union: smooth_union
+            raise SceneError(f"{source}: {where} {shown_name(key)}: {op_name} takes no {key}; it is a parameter of "
+                             f"{', '.join(takers)} only (op = \"{nearest}\" to use it)")
 
 
 def _what(entry: Mapping[str, Any], source: str, where: str) -> tuple[str, str, dict, tuple]:
@@ -205,7 +219,7 @@ def uniform_components(objects: tuple[SceneObject, ...]) -> int:
     for obj in objects:
         if obj.hidden:
             continue
-        total += 12 + 4 + 1 + 9  # position, rotation matrix, scale, material
+        total += 12 + 4 + 1 + 10  # position, rotation matrix, scale, material
         unit = obj.unit()
         total += size(unit.params) if unit else 0
         total += size(catalog.nodes("operator")[obj.op].params)
