@@ -9,18 +9,17 @@ Every problem is an ExrTextError in one line.
 
 from __future__ import annotations
 
-import os
 import struct
 from typing import BinaryIO
 
-from .png_text import MAX_STREAM, MAX_TEXT, TOO_LARGE
+from .bounded_reader import BoundedReader
+from .png_text import MAX_TEXT, TOO_LARGE
 
 MAGIC = b"v/1\x01"
 VERSION = 2
 LONG_NAMES = 0x400  # the version field's flag for names of up to 255 bytes, not 31
 KNOWN_FLAGS = 0x200 | LONG_NAMES | 0x800 | 0x1000  # tiled, long names, deep data, multi-part
 MAX_ATTRIBUTES = 10_000  # a file has tens; past this it is not a header
-_BLOCK = 1 << 16
 
 
 class ExrTextError(ValueError):
@@ -64,25 +63,16 @@ def find_string(handle: BinaryIO, name: str, size: int | None, head: bytes = b""
             except UnicodeDecodeError:
                 raise ExrTextError("embedded scene is not UTF-8 text") from None
         else:
-            header.skip(length, attribute)
+            header.skip(length, f"attribute {_shown(attribute)}", f"attribute {_shown(attribute)}")
     raise ExrTextError(f"more than {MAX_ATTRIBUTES} header attributes; not an EXR that fractalview wrote")
 
 
-class _Header:
+class _Header(BoundedReader):
     """The walk over a header in a file that seeks, or a stream that does not."""
 
     def __init__(self, handle: BinaryIO, size: int | None, head: bytes):
-        self.handle, self.size, self.head = handle, size, head
-        self.pos = len(MAGIC)
-
-    def read(self, n: int, what: str) -> bytes:
-        data, self.head = self.head[:n], self.head[n:]
-        if len(data) < n:
-            data += self.handle.read(n - len(data))
-        if len(data) < n:
-            raise ExrTextError(f"the header ends inside {what} (truncated file?)")
-        self.pos += n
-        return data
+        super().__init__(handle, size, len(MAGIC), ExrTextError,
+                         lambda what: f"the header ends inside {what} (truncated file?)", head)
 
     def text(self, longest: int, what: str) -> bytes:
         """A NUL-terminated name of at most `longest` bytes."""
@@ -95,19 +85,6 @@ class _Header:
             if len(out) > longest:
                 raise ExrTextError(f"{what} at byte {self.pos - len(out)} runs past {longest} bytes "
                                    "(damaged file?)")
-
-    def skip(self, n: int, attribute: bytes) -> None:
-        if self.size is not None:  # find_string checked that it ends inside the file
-            self.handle.seek(n, os.SEEK_CUR)
-            self.pos += n
-            return
-        if self.pos + n > MAX_STREAM:
-            raise ExrTextError(f"attribute {_shown(attribute)} goes past {MAX_STREAM >> 20} MB, "
-                               "more than is read from a stream")
-        while n:
-            step = min(n, _BLOCK)
-            self.read(step, f"attribute {_shown(attribute)}")
-            n -= step
 
 
 def _shown(name: bytes) -> str:

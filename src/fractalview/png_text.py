@@ -10,18 +10,17 @@ pipe) is read at most MAX_STREAM bytes. Each problem is a PngTextError in one li
 
 from __future__ import annotations
 
-import os
 import struct
 import zlib
 from typing import BinaryIO
 
+from .bounded_reader import BLOCK, BoundedReader
+
 SIGNATURE = b"\x89PNG\r\n\x1a\n"
 MAX_TEXT = 1 << 20
 MAX_CHUNKS = 200_000  # Pillow writes 64 KB IDATs: fractalview's largest image has a few thousand chunks
-MAX_STREAM = 256 << 20
 TEXT_CHUNKS = (b"tEXt", b"zTXt", b"iTXt")
 _HEADER = struct.Struct(">I4s")
-_BLOCK = 1 << 16
 TOO_LARGE = f"embedded scene is larger than {MAX_TEXT >> 20} MB"
 
 
@@ -50,19 +49,19 @@ def find_text(handle: BinaryIO, keyword: str, size: int | None) -> str | None:
         elif kind in TEXT_CHUNKS and found is None and length >= len(wanted):
             head = chunks.read(len(wanted), kind)
             if head == wanted:
-                found = _decode(kind, chunks.data(kind, offset, length, head, limit=MAX_TEXT + _BLOCK))
+                found = _decode(kind, chunks.data(kind, offset, length, head, limit=MAX_TEXT + BLOCK))
             else:
-                chunks.skip(length - len(wanted) + 4, kind, offset)
+                chunks.skip(length - len(wanted) + 4, kind, f"chunk {_name(kind)} at byte {offset}")
         else:
-            chunks.skip(length + 4, kind, offset)
+            chunks.skip(length + 4, kind, f"chunk {_name(kind)} at byte {offset}")
     raise PngTextError(f"more than {MAX_CHUNKS} chunks; not a PNG that fractalview wrote")
 
 
-class _Chunks:
+class _Chunks(BoundedReader):
     """The chunk walk over a file that seeks, or a stream that does not."""
 
     def __init__(self, handle: BinaryIO, size: int | None):
-        self.handle, self.size, self.pos = handle, size, len(SIGNATURE)
+        super().__init__(handle, size, len(SIGNATURE), PngTextError, lambda kind: f"truncated inside chunk {_name(kind)}")
 
     def header(self) -> tuple[int, int, bytes]:
         offset = self.pos
@@ -82,13 +81,6 @@ class _Chunks:
                                "past the end of the file (truncated?)")
         return offset, length, kind
 
-    def read(self, n: int, kind: bytes) -> bytes:
-        data = self.handle.read(n)
-        if len(data) < n:
-            raise PngTextError(f"truncated inside chunk {_name(kind)}")
-        self.pos += n
-        return data
-
     def data(self, kind: bytes, offset: int, length: int, head: bytes = b"", limit: int = MAX_TEXT) -> bytes:
         """The chunk's whole data (head: what was already read of it), its CRC checked."""
         if length > limit:
@@ -99,17 +91,6 @@ class _Chunks:
         if zlib.crc32(kind + data) != crc:
             raise PngTextError(f"bad CRC in chunk {_name(kind)} at byte {offset} (damaged file)")
         return data
-
-    def skip(self, n: int, kind: bytes, offset: int) -> None:
-        if self.size is not None:  # header() checked that it ends inside the file
-            self.handle.seek(n, os.SEEK_CUR)
-            self.pos += n
-            return
-        if self.pos + n > MAX_STREAM:
-            raise PngTextError(f"chunk {_name(kind)} at byte {offset} goes past {MAX_STREAM >> 20} MB, "
-                               "more than is read from a stream")
-        while n:
-            n -= len(self.read(min(n, _BLOCK), kind))
 
 
 def _decode(kind: bytes, data: bytes) -> str:

@@ -14,7 +14,7 @@ from imgui_bundle import imgui
 
 from .. import lens
 from ..scene import CAMERA
-from .widgets import fit_label, tooltip
+from .widgets import fit_label, tooltip, track_coloured
 from .style import DIM
 
 KEYS = ("aperture", "focus_distance")  # drawn here, not by the panel's generic parameter widgets
@@ -46,18 +46,12 @@ def focus_here(controller, camera) -> float:
 
 def _slider(panel, param, value: float, high: float) -> float | None:
     """A logarithmic slider from 0 (ImGui reaches 0 at its left end); the new value, or None."""
-    from .panel import TRACK_COLOURS  # here: panel imports this module
-
     path = f"camera.{param.key}"
-    colour = TRACK_COLOURS.get(panel._state(path))
-    if colour is not None:  # the timeline's marks, as the panel's own parameter widgets show them
-        for part in (imgui.Col_.frame_bg, imgui.Col_.frame_bg_hovered, imgui.Col_.frame_bg_active):
-            imgui.push_style_color(part, colour)
     flags = int(imgui.SliderFlags_.logarithmic) | int(imgui.SliderFlags_.always_clamp)
     frame = imgui.calc_item_width()
-    changed, new = imgui.slider_float(fit_label(f"{param.key}##{path}"), value, 0.0, max(high, value), "%.4g", flags)
-    if colour is not None:
-        imgui.pop_style_color(3)
+    with track_coloured(panel._state(path)):  # the timeline's marks, as the panel's parameter widgets show them
+        changed, new = imgui.slider_float(fit_label(f"{param.key}##{path}"), value, 0.0, max(high, value), "%.4g",
+                                          flags)
     panel.widgets.record(path, frame)
     if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
         imgui.set_tooltip(tooltip(param))

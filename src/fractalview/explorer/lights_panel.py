@@ -37,14 +37,9 @@ def _light(panel, light, index: int, shadowed: bool, casting: list[str], intents
     if not imgui.tree_node_ex(f"{path}: {light.kind}##{path}", int(imgui.TreeNodeFlags_.default_open)):
         return
     kinds = catalog.lights()
-    if imgui.begin_combo(f"kind##{path}", light.kind):
-        for name, unit in kinds.items():
-            chosen, _ = imgui.selectable(name, name == light.kind)
-            if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
-                imgui.set_tooltip(unit.help)
-            if chosen and name != light.kind:
-                intents.append(("light", "set_light_kind", index, name))
-        imgui.end_combo()
+    kind = panel.widgets.catalogue_combo(f"kind##{path}", kinds, light.kind)
+    if kind is not None:
+        intents.append(("light", "set_light_kind", index, kind))
     panel.widgets.record(f"light.{path}.kind")
     beside(button_width("remove"))
     if panel.widgets.button(f"remove##{path}", f"light.{path}.remove"):
@@ -63,14 +58,8 @@ def _light(panel, light, index: int, shadowed: bool, casting: list[str], intents
 
 def _adder(panel, count: int, intents: list[tuple]) -> None:
     imgui.begin_disabled(count >= MAX_LIGHTS)
-    if imgui.begin_combo("add light##lights", ""):
-        for name, unit in catalog.lights().items():
-            chosen, _ = imgui.selectable(f"{name}##add.light", False)
-            panel.widgets.record(f"add.light.{name}")
-            if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
-                imgui.set_tooltip(unit.help)
-            if chosen:
-                intents.append(("light", "add_light", name))
-        imgui.end_combo()
+    added = panel.widgets.catalogue_combo("add light##lights", catalog.lights(), "", "##add.light", "add.light.")
+    if added is not None:
+        intents.append(("light", "add_light", added))
     panel.widgets.record("add.light")
     imgui.end_disabled()

@@ -77,14 +77,9 @@ def _tools(panel, obj, path: str, index: int, siblings: int, intents: list[tuple
 
 def _operator(panel, obj, path: str, intents: list[tuple]) -> None:
     operators = catalog.nodes("operator")
-    if imgui.begin_combo(f"op##{path}", obj.op):
-        for name, unit in operators.items():
-            chosen, _ = imgui.selectable(name, name == obj.op)
-            if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
-                imgui.set_tooltip(unit.help)
-            if chosen and name != obj.op:
-                intents.append(("object", "set_operator", path, name))
-        imgui.end_combo()
+    op = panel.widgets.catalogue_combo(f"op##{path}", operators, obj.op)
+    if op is not None:
+        intents.append(("object", "set_operator", path, op))
     panel.widgets.record(f"object.{path}.op")
     if obj.op in operators:
         panel._params(operators[obj.op].params, obj.op_params, (path,), intents)
@@ -107,14 +102,9 @@ def _modifiers(panel, obj, path: str, kind: str, intents: list[tuple]) -> None:
             intents.append(("object", "remove_modifier", path, kind, j))
         if modifier.type in known:
             panel._params(known[modifier.type].params, modifier.params, (f"{path}.{kind}[{j}]",), intents)
-    if imgui.begin_combo(f"add {kind}##{path}", ""):
-        for name, unit in known.items():
-            chosen, _ = imgui.selectable(name, False)
-            if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
-                imgui.set_tooltip(unit.help)
-            if chosen:
-                intents.append(("object", "add_modifier", path, kind, name))
-        imgui.end_combo()
+    added = panel.widgets.catalogue_combo(f"add {kind}##{path}", known, "")
+    if added is not None:
+        intents.append(("object", "add_modifier", path, kind, added))
 
 
 def _adder(panel, group: str, intents: list[tuple]) -> None:
@@ -123,12 +113,8 @@ def _adder(panel, group: str, intents: list[tuple]) -> None:
     if imgui.begin_combo(f"add object##{where}", ""):
         for kind, units in (("shape", catalog.nodes("shape")), ("fractal", catalog.fractals())):
             imgui.separator_text(f"{kind}s")
-            for name, unit in units.items():
-                chosen, _ = imgui.selectable(f"{name}##add.{kind}", False)
-                panel.widgets.record(f"add.{where}.{kind}.{name}")
-                if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
-                    imgui.set_tooltip(unit.help)
-                if chosen:
-                    intents.append(("object", "add_object", kind, name, group))
+            added = panel.widgets.catalogue_items(units, "", f"##add.{kind}", f"add.{where}.{kind}.")
+            if added is not None:
+                intents.append(("object", "add_object", kind, added, group))
         imgui.end_combo()
     panel.widgets.record(f"add.{where}")

@@ -20,16 +20,13 @@ from ..declarations import Param
 from ..scene import CAMERA, HYBRID, SHADER_SECTIONS, section_params
 from . import lights_panel, objects_panel, timeline_panel
 from .camera_controller import FLY, ORBIT
-from .widgets import Widgets, beside, box_width, button_width, fit_label
+from .widgets import Widgets, beside, box_width, button_width, fit_label, track_coloured
 from . import dock
 from . import key_bindings, lens_panel, palette_panel, render_panel
 from .scene_browser import SceneBrowser
 from .style import DIM, GREEN, RED
 
 SCALES = (1, 2, 3, 4)
-# a value's frame, as keyframe editors colour theirs: a key here, driven by a track, edited and not keyed
-TRACK_COLOURS = {"key": imgui.ImVec4(0.55, 0.5, 0.1, 0.9), "driven": imgui.ImVec4(0.2, 0.42, 0.2, 0.9),
-                 "edited": imgui.ImVec4(0.62, 0.33, 0.08, 0.9)}
 OPEN = int(imgui.TreeNodeFlags_.default_open)
 
 
@@ -122,13 +119,9 @@ class Panel:
         if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
             imgui.set_tooltip(fractals[scene.fractal].help)
         if opened:
-            for name, unit in fractals.items():
-                chosen, _ = imgui.selectable(name, name == scene.fractal)
-                self.widgets.record(f"fractal.{name}")
-                if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
-                    imgui.set_tooltip(unit.help)
-                if chosen and name != scene.fractal:
-                    intents.append(("fractal", name, self.fields.keep_camera))
+            picked = self.widgets.catalogue_items(fractals, scene.fractal, record="fractal.")
+            if picked is not None:
+                intents.append(("fractal", picked, self.fields.keep_camera))
             imgui.end_combo()
         _, self.fields.keep_camera = self.widgets.checkbox(
             "keep camera", self.fields.keep_camera, "fractal.keep_camera",
@@ -318,13 +311,8 @@ class Panel:
                     palette_panel.draw(self, param, values, where, intents)
                     continue
                 path = ".".join(where + (param.key,))
-                colour = TRACK_COLOURS.get(self._state(path))
-                if colour is not None:  # hovered and dragged too, so the mark stays while it is edited
-                    for part in (imgui.Col_.frame_bg, imgui.Col_.frame_bg_hovered, imgui.Col_.frame_bg_active):
-                        imgui.push_style_color(part, colour)
-                changed, value = self.widgets.param(param, values[param.key], path)
-                if colour is not None:
-                    imgui.pop_style_color(3)
+                with track_coloured(self._state(path)):
+                    changed, value = self.widgets.param(param, values[param.key], path)
                 if changed:
                     intents.append(("set", where, param.key, value))
 

@@ -12,13 +12,18 @@ widget's screen rectangle is recorded under its id (for FRACTALVIEW_UI_MAP, whic
 
 from __future__ import annotations
 
-from typing import Any
+import contextlib
+from typing import Any, Iterator, Mapping
 
 from imgui_bundle import imgui
 
 from ..declarations import Param
 
 FORMAT = "%.4g"
+# a value's frame, as keyframe editors colour theirs: a key here, driven by a track, edited and not keyed
+TRACK_COLOURS = {"key": imgui.ImVec4(0.55, 0.5, 0.1, 0.9), "driven": imgui.ImVec4(0.2, 0.42, 0.2, 0.9),
+                 "edited": imgui.ImVec4(0.62, 0.33, 0.08, 0.9)}
+_FRAME_PARTS = (imgui.Col_.frame_bg, imgui.Col_.frame_bg_hovered, imgui.Col_.frame_bg_active)
 
 
 class Widgets:
@@ -66,6 +71,31 @@ class Widgets:
             return True, _canonical(param, new)
         return False, value
 
+    def catalogue_items(self, units: Mapping[str, Any], current: str, tag: str = "",
+                        record: str | None = None) -> str | None:
+        """The rows of an open combo over a catalogue (fractals, shapes, lights ...): each name, its help as
+        the tooltip, recorded as record + name where given; the name picked other than current, else None.
+        tag: an id suffix ("##add.light") where the same names stand in another combo."""
+        picked = None
+        for name, unit in units.items():
+            chosen, _ = imgui.selectable(f"{name}{tag}", name == current)
+            if record is not None:
+                self.record(f"{record}{name}")
+            if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
+                imgui.set_tooltip(unit.help)
+            if chosen and name != current:
+                picked = name
+        return picked
+
+    def catalogue_combo(self, label: str, units: Mapping[str, Any], current: str, tag: str = "",
+                        record: str | None = None) -> str | None:
+        """A combo over a catalogue showing current (an adder shows ""): the name picked, else None."""
+        if not imgui.begin_combo(label, current):
+            return None
+        picked = self.catalogue_items(units, current, tag, record)
+        imgui.end_combo()
+        return picked
+
     def button(self, label: str, widget_id: str, tip: str = "") -> bool:
         pressed = imgui.button(label)
         self.record(widget_id)
@@ -79,6 +109,22 @@ class Widgets:
         if tip and imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
             imgui.set_tooltip(tip)
         return changed, value
+
+
+@contextlib.contextmanager
+def track_coloured(state: str | None) -> Iterator[None]:
+    """The widgets drawn meanwhile framed in the colour of their timeline state (TRACK_COLOURS: a key,
+    a driven value, an edit not keyed; none for None), hovered and dragged too, so that the mark stays
+    while the value is edited."""
+    colour = TRACK_COLOURS.get(state)
+    if colour is not None:
+        for part in _FRAME_PARTS:
+            imgui.push_style_color(part, colour)
+    try:
+        yield
+    finally:
+        if colour is not None:
+            imgui.pop_style_color(len(_FRAME_PARTS))
 
 
 def tooltip(param: Param) -> str:
