@@ -234,6 +234,16 @@ def test_a_killed_sequence_resumes_without_rendering_again(tmp_path, scene_file)
         assert (path.stat().st_ino, path.stat().st_mtime_ns) == stamp, f"{name} was written again"
 
 
+def test_a_resumed_run_counts_the_frames_already_there_as_done(tmp_path, scene_file, renderer):
+    folder, scene = tmp_path / "frames", fractalview.load_scene(scene_file)
+    animate.run(animate.plan(scene, f"{folder}/", (W, H), frames=(0, 2)))
+    reported = []
+    result = animate.run(animate.plan(scene, f"{folder}/", (W, H), frames=(0, 4)),
+                         progress=lambda done, total: reported.append((done, total)))
+    assert (result.kept, result.rendered) == (2, 2)
+    assert reported == [(3, 4), (4, 4)]  # a bar of 4 frames from 2 on, not of the 2 left from 0
+
+
 def test_a_frame_of_something_else_is_refused_unless_overwrite(tmp_path, scene_file):
     folder = tmp_path / "frames"
     assert run("animate", scene_file, "-o", f"{folder}/", "--size", f"{W}x{H}", "--frames", "0:2").returncode == 0

@@ -107,6 +107,48 @@ def test_bench_objects_and_scenes_against_a_baseline_write_their_tables(tmp_path
     assert result.returncode == 2 and "is not a shaders/ folder" in result.stderr
 
 
+def test_bench_writes_into_docs_only_in_fractalviews_checkout(tmp_path):
+    from fractalview.bench import default_folder
+
+    assert default_folder(tmp_path) == ROOT / "docs"  # these tests run from the checkout
+    other = tmp_path / "other"
+    (other / "docs").mkdir(parents=True)
+    assert default_folder(tmp_path, other) == tmp_path / "fractalview-bench"  # no pyproject.toml
+    (other / "pyproject.toml").write_text('[project]\nname = "someone-else"\n')
+    assert default_folder(tmp_path, other) == tmp_path / "fractalview-bench"
+    (other / "pyproject.toml").write_text('[project]\nname = "fractalview"\n')
+    assert default_folder(tmp_path, other) == other / "docs"
+    (other / "docs").rmdir()
+    assert default_folder(tmp_path, other) == tmp_path / "fractalview-bench"
+
+
+@pytest.mark.parametrize("installed", [False, True])
+def test_bench_says_where_it_wrote(tmp_path, monkeypatch, capsys, installed):
+    import fractalview.bench
+    from fractalview import cli
+    from fractalview.bench import deep_zoom
+
+    folders = []
+    monkeypatch.setattr(deep_zoom, "run", lambda folder: folders.append(folder) or 0)  # no benchmark run
+    monkeypatch.chdir(tmp_path)
+    if installed:  # the package as a wheel puts it, with no checkout around it
+        monkeypatch.setattr(fractalview.bench, "_REPOSITORY", tmp_path / "site-packages")
+    assert cli.main(["bench", "zoom"]) == 0
+    expected = tmp_path / "fractalview-bench" if installed else ROOT / "docs"
+    assert folders == [expected]
+    assert capsys.readouterr().out.splitlines()[-1] == f"wrote the zoom report to {expected}"
+
+
+def test_the_readme_lists_every_benchmark():
+    from fractalview.cli import BENCHMARKS
+
+    readme = (ROOT / "README.md").read_text()
+    synopsis = next(line for line in readme.splitlines() if line.startswith("    fractalview bench "))
+    assert synopsis.split()[2].split("|") == list(BENCHMARKS), "README: the bench synopsis lacks a benchmark"
+    rows = [line.split("`")[1].split()[2] for line in readme.splitlines() if line.startswith("| `fractalview bench ")]
+    assert sorted(rows) == sorted(BENCHMARKS), "README: the Benchmarks table lacks a benchmark"
+
+
 def test_render_refuses_a_dangling_link_before_rendering(tmp_path):
     link = tmp_path / "out.png"
     link.symlink_to(tmp_path / "elsewhere.png")
@@ -127,3 +169,40 @@ def test_aa_sets_every_pixels_samples_and_is_embedded(tmp_path):
         result = run("render", ROOT / "scenes/tree.toml", "-o", tmp_path / "b.png", "--aa", bad)
         assert result.returncode == 2 and "--aa: expected a whole number from 1 to 256" in result.stderr
         assert not (tmp_path / "b.png").exists()
+
+
+@pytest.mark.parametrize("word, nearest", [("rendr", "render"), ("anmate", "animate"), ("lsit", "list"),
+                                           ("chek", "check")])
+def test_a_mistyped_subcommand_is_named(tmp_path, monkeypatch, capsys, word, nearest):
+    from fractalview import cli
+
+    monkeypatch.chdir(tmp_path)
+    assert cli.main([word, "x.toml", "-o", "x.png"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and f"did you mean {nearest}?" in err and repr(word) in err
+
+
+@pytest.mark.parametrize("word", ["menger", "bogus", "./rendr"])
+def test_a_missing_scene_is_not_taken_for_a_subcommand(tmp_path, monkeypatch, capsys, word):
+    from fractalview import cli
+
+    monkeypatch.chdir(tmp_path)
+    assert cli.main([word]) == 2
+    assert capsys.readouterr().err.strip() == f"fractalview: error: {word.removeprefix('./')}: no such file"
+
+
+def test_a_file_named_like_a_slip_opens_as_a_scene(tmp_path, monkeypatch):
+    from fractalview import cli
+
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "rendr").write_text("not a scene")
+    assert cli._mistyped_subcommand("rendr") is None
+
+
+def test_one_frame_is_one_frame(tmp_path, capsys):
+    from fractalview import cli
+
+    scene = ROOT / "scenes/anim_menger_orbit.toml"
+    assert cli.main(["animate", str(scene), "-o", f"{tmp_path}/", "--size", "8x8", "--frames", "0:1"]) == 0
+    out = capsys.readouterr().out
+    assert f"wrote 1 frame to {tmp_path}{os.sep} (" in out, out

@@ -262,8 +262,9 @@ def _check_writable(folder: Path, output: Path) -> None:
 
 def run(job: Job, progress: ProgressCallback | None = None, on_frame: FrameCallback | None = None,
         client=None) -> Result:
-    """Render job's frames and write them; progress(done, total) after each frame rendered. client: a
-    Dask client (farm.cluster.client) whose workers render the frames, else they render here."""
+    """Render job's frames and write them; progress(done, total) after each frame rendered, those
+    already there counted as done. client: a Dask client (farm.cluster.client) whose workers render
+    the frames, else they render here."""
     if job.video:
         return _write_video(job, progress, on_frame, client)
     return _write_frames(job, progress, on_frame, client)
@@ -363,8 +364,8 @@ def _write_frames(job: Job, progress: ProgressCallback | None, on_frame: FrameCa
             result.rendered += 1
             if on_frame:
                 on_frame(index, took + time.perf_counter() - start, render_s)
-        if progress:
-            progress(done, len(todo))
+        if progress:  # the frames already there count as done: a resumed run's bar starts at them
+            progress(result.kept + done, result.kept + len(todo))
     return result
 
 

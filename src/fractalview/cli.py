@@ -14,6 +14,8 @@ if TYPE_CHECKING:
     from .declarations import Param
 
 SUBCOMMANDS = ("render", "animate", "list", "bench", "new", "check")
+BENCHMARKS = ("scenes", "objects", "effects", "accuracy", "mesh", "zoom", "animation", "farm", "explorer", "idle",
+              "startup", "cone", "scale")
 MAX_PIXELS = 64 * 10**6  # a frame held whole (video): its float arrays take ~60 bytes a pixel
 MAX_SIDE = 65535  # a render streamed band by band (big_render.py, the farm's too): any size a viewer opens
 STOP_SIGNALS = ("SIGTERM", "SIGHUP")
@@ -51,6 +53,10 @@ def _run(argv: list[str]) -> int:
         if argv and argv[0] in SUBCOMMANDS:
             status = {"render": _render, "animate": _animate, "list": _list, "bench": _bench, "new": _new,
                       "check": _check}[argv[0]](argv[1:])
+        elif argv and (nearest := _mistyped_subcommand(argv[0])):
+            print(f"fractalview: error: {argv[0]!r} is no subcommand and no file: did you mean {nearest}? "
+                  f"(subcommands: {', '.join(SUBCOMMANDS)})", file=sys.stderr)
+            status = 2
         else:
             status = _explore(argv)
         sys.stdout.flush()  # a closed pipe shows up here, inside main, not in the interpreter's exit
@@ -61,8 +67,25 @@ def _run(argv: list[str]) -> int:
     except BrokenPipeError:
         raise
     except OSError as exc:  # e.g. a benchmark's --out folder that cannot be written
-        print(f"fractalview: error: {exc.filename or ''}: {exc.strerror or exc}", file=sys.stderr)
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"fractalview: error: {where}{exc.strerror or exc}", file=sys.stderr)
         return 2
+
+
+def _count(n: int, noun: str) -> str:
+    return f"{n} {noun}" if n == 1 else f"{n} {noun}s"
+
+
+def _mistyped_subcommand(word: str) -> str | None:
+    """The subcommand `word` is a slip of, where no file of that name exists (the explorer opens files)."""
+    import difflib
+    import os
+
+    if word.startswith("-") or any(c in word for c in "./\\") or os.path.lexists(word):
+        return None  # a path: the explorer's own "no such file" names it
+    # 0.75: one letter dropped, doubled or swapped in a subcommand, but not "menger" for render (0.67)
+    nearest = difflib.get_close_matches(word.lower(), SUBCOMMANDS, n=1, cutoff=0.75)
+    return nearest[0] if nearest else None
 
 
 def _user_errors() -> tuple[type[Exception], ...]:
@@ -204,8 +227,9 @@ def _render(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(prog="fractalview render", description="Render a scene to a PNG, an EXR or a TIFF.")
     parser.add_argument("scene", help="a .toml scene or a PNG, EXR or TIFF that fractalview wrote")
     parser.add_argument("-o", "--output", required=True, help="PNG, EXR or TIFF (.tif) to write (the scene is embedded)")
-    parser.add_argument("--size", type=_render_size, default=(1280, 720), metavar="WxH",
-                        help="default 1280x720; a PNG of any size renders in bounded memory, streamed in bands")
+    parser.add_argument("--size", type=_render_size, metavar="WxH",
+                        help="default: a picture's own, else 1280x720; a PNG of any size renders in bounded "
+                        "memory, streamed in bands")
     parser.add_argument("--region", type=_region, metavar="X,Y,W,H",
                         help="render only this crop of the WxH image (y from the top): its pixels are the whole "
                         "image's there")
@@ -215,9 +239,10 @@ def _render(argv: list[str]) -> int:
     parser.add_argument("--quality", metavar="PRESET", help="apply a quality preset: draft, preview or final")
     parser.add_argument("--aa", type=_samples, metavar="N", help="N anti-aliasing samples for every pixel, over the "
                         "scene's and the preset's (final adapts them: more where a pixel is noisy)")
-    parser.add_argument("--bit-depth", metavar="8|16", help="a PNG's or TIFF's bits per channel (default 8)")
+    parser.add_argument("--bit-depth", metavar="8|16", help="a PNG's or TIFF's bits per channel (default: a "
+                        "picture's own, else 8)")
     parser.add_argument("--passes", metavar="LIST", help="an EXR's layers beside its linear colour, a comma list "
-                        "of depth, normal, ao, steps, object_id")
+                        "of depth, normal, ao, steps, object_id, or none (default: a picture's own, else none)")
     _farm_arguments(parser, "the image's tiles")
     _embedded_code_argument(parser)
     args = parser.parse_args(argv)
@@ -232,8 +257,9 @@ def _render(argv: list[str]) -> int:
     from .messages import shown_source
     from .render_output import plan
 
-    target = plan(args.output, args.bit_depth, args.passes, _farmed(args))
     scene = load_scene(args.scene)
+    record = _recorded(args)
+    target = plan(args.output, args.bit_depth, args.passes, _farmed(args), record)
     if args.quality:
         scene = with_preset(scene, args.quality)
     if args.aa:
@@ -255,8 +281,23 @@ def _render(argv: list[str]) -> int:
         written = render_streamed(renderer, scene, width, height, output, target.bands(), args.tile, args.region,
                                   args.overwrite, progress)
     crop = f", region {','.join(map(str, args.region))} of {width}x{height}" if args.region else ""
-    print(f"wrote {written} ({region[2]}x{region[3]}{crop}, {scene.label}{target.described}{farmed})")
+    print(f"wrote {written} ({region[2]}x{region[3]}{crop}, {scene.described}{target.described}{farmed})")
     return 0
+
+
+def _recorded(args):
+    """A picture given as the scene renders again as it was: its record (render_record.py) sets the size
+    and the region that no flag gives (its bit depth and passes: render_output.plan), and is returned;
+    a .toml, or a picture from before the record, has today's defaults."""
+    from .render_record import read
+
+    record = read(args.scene)
+    if args.size is None and record is not None:
+        args.size = record.size(MAX_SIDE)
+        if args.size is not None and args.region is None:  # a region is of its size: --size alone is all of it
+            args.region = record.region(*args.size)
+    args.size = args.size or (1280, 720)
+    return record
 
 
 def _embedded_code_argument(parser) -> None:
@@ -290,12 +331,20 @@ def _renderer(args, stack):
     from .farm.cluster import client, worker_count
     from .farm.poster import FarmRenderer
 
-    farm = stack.enter_context(client(args.workers, args.scheduler))
+    farm = stack.enter_context(client(args.workers, args.scheduler, tell=_say))
     return FarmRenderer(farm), f", tiles on {worker_count(farm)} workers"
 
 
 def _farmed(args) -> bool:
     return args.scheduler is not None or args.workers > 1
+
+
+def _say(line: str) -> None:
+    """A line for the user on stderr, above the progress bar where one is shown (tqdm.write moves it)."""
+    if "tqdm" in sys.modules:
+        sys.modules["tqdm"].tqdm.write(line, file=sys.stderr)
+    else:
+        print(line, file=sys.stderr)
 
 
 class _progress_bar:
@@ -364,31 +413,35 @@ def _animate(argv: list[str]) -> int:
     job = animate.plan(load_scene(args.scene), args.output, args.size, fps, frames, args.quality, args.overwrite,
                        source=args.scene, shutter=shutter, samples=args.aa)
     count = len(job.indices)
-    blur, samples = job.scene.animation.shutter, job.frame_scene(job.first).quality["aa"]
-    if blur and samples == 1:
-        print(f"fractalview: note: shutter {blur:g} blurs nothing with one sample a frame (quality.aa = 1): "
-              "the samples are what is spread over the shutter's interval", file=sys.stderr)
-    what = f"{job.width}x{job.height}, {job.fps:g} fps, frames {job.first}:{job.stop}, {job.scene.label}"
+    shutter, first = job.scene.animation.shutter, job.frame_scene(job.first)
+    blurs = job.blurs(first)  # the one decision: the frames, their PNGs' records and these lines follow it
+    if shutter and not blurs:
+        print(f"fractalview: note: shutter {shutter:g} blurs nothing with one sample a frame (quality.aa = 1): "
+              "the samples are what is spread over the shutter's interval; the frames are those of no shutter",
+              file=sys.stderr)
+    what = f"{job.width}x{job.height}, {job.fps:g} fps, frames {job.first}:{job.stop}, {job.scene.described}"
     with _progress_bar(f"animating {job.width}x{job.height}", unit="frame") as progress:
         if _farmed(args):
             from .farm.cluster import client, worker_count
 
-            with client(args.workers, args.scheduler) as farm:
+            with client(args.workers, args.scheduler, tell=_say) as farm:
                 what += f", on {worker_count(farm)} workers"
                 result = animate.run(job, progress, client=farm)
         else:
             result = animate.run(job, progress)
-    if blur:
-        what += f", shutter {blur:g} over {samples} samples a frame"
+    if blurs:
+        from .adaptive_aa import most_samples
+
+        what += f", shutter {shutter:g} over {most_samples(first.quality)} samples a frame"
     if job.video:
-        print(f"wrote {job.output} ({count} frames, {what}, H.264)")
+        print(f"wrote {job.output} ({_count(count, 'frame')}, {what}, H.264)")
     else:
         kept = f"; {result.kept} already there" if result.kept else ""
-        print(f"wrote {result.rendered} frames to {job.output}{os.sep} ({what}{kept})")
+        print(f"wrote {_count(result.rendered, 'frame')} to {job.output}{os.sep} ({what}{kept})")
     for failed in result.failed:
         print(f"fractalview: frame {failed.index} failed on every try: {failed.error}", file=sys.stderr)
     if result.failed:
-        print(f"fractalview: {len(result.failed)} frames missing; run the same command again to render them",
+        print(f"fractalview: {_count(len(result.failed), 'frame')} missing; run the same command again to render them",
               file=sys.stderr)
         return 1
     return 0
@@ -447,6 +500,7 @@ def _list(argv: list[str]) -> int:
 
 
 def _print_unit(name: str, help_text: str, params: "tuple[Param, ...]") -> None:
+    help_text = help_text.removeprefix(f"{name}: ")  # a formula from an older template names itself
     print(f"  {name}: {help_text}")
     for p in params:
         default = ",".join(f"{v:g}" for v in p.default) if p.type == "vec3" else p.default
@@ -457,12 +511,10 @@ def _bench(argv: list[str]) -> int:
     import argparse
     from pathlib import Path
 
-    from . import catalog
     from .scene import SceneError
 
     parser = argparse.ArgumentParser(prog="fractalview bench", description="Measure what quality costs.")
-    parser.add_argument("which", choices=["scenes", "objects", "effects", "accuracy", "zoom", "mesh", "animation",
-                                          "farm", "explorer", "idle", "startup", "cone", "scale"],
+    parser.add_argument("which", choices=BENCHMARKS,
                         help="scenes: every scene's render time; objects: each scene of objects and what each "
                              "object costs; effects: each effect alone against the bare scene; accuracy: every quality knob "
                              "swept against a converged reference; zoom: float against double in a deep zoom; "
@@ -484,13 +536,27 @@ def _bench(argv: list[str]) -> int:
                              "farm: rounds (default 9)")
     parser.add_argument("--full", action="store_true", help="accuracy: a wider sweep (takes longer); scale: the "
                         "biggest size at the final preset too")
-    parser.add_argument("--out", type=Path, default=Path("docs"), help="folder for the report (default docs/)")
+    parser.add_argument("--out", type=Path, default=None,
+                        help="folder for the report (default: docs/ in fractalview's checkout, else ./fractalview-bench)")
     parser.add_argument("--baseline", type=Path, metavar="DIR",
                         help="scenes: also draw the one-fractal scenes from this shaders/ folder (another version), "
                              "alternating frames, and give the ratio")
     args = parser.parse_args(argv)
+    if args.out is None:
+        from .bench import default_folder
+
+        args.out = default_folder(Path.cwd())
     if args.baseline is not None and not (args.baseline / "core" / "main.glsl").is_file():
         raise SceneError(f"--baseline: {args.baseline} is not a shaders/ folder (no core/main.glsl in it)")
+    status = _run_benchmark(args)
+    print(f"wrote the {args.which} report to {args.out}")
+    return status
+
+
+def _run_benchmark(args) -> int:
+    from . import catalog
+    from .scene import SceneError
+
     if args.which == "explorer":
         from .bench import explorer
 
