@@ -46,7 +46,8 @@ def variants(scene: Scene) -> list[tuple[str, Scene, bool]]:
         ("as saved, image transform compiled out", scene, True),
         ("+ 1 point light, shadows off", changed(lights=[{**LIGHT, "shadows": False}]), False),
         ("+ 1 point light, shadows on", changed(lights=[{**LIGHT, "shadows": True}]), False),
-        ("+ reflections (strength 0.3)", changed(effects={**data["effects"], "reflections": {"strength": 0.3}}), False),
+        ("+ reflections (reflectivity 0.3)", changed(effects={**data["effects"], "reflections": {}},
+                                                     colouring={**data["colouring"], "reflectivity": 0.3}), False),
         ("+ filmic, exposure 0.5", changed(image={"tone_map": "filmic", "exposure": 0.5}), False),
     ]
 
