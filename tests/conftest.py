@@ -13,8 +13,8 @@ import numpy as np
 import pytest
 
 import fractalview
-from fractalview import catalog
-from fractalview.paths import scenes_dir
+from fractalview.library import catalog
+from fractalview.library.paths import scenes_dir
 
 ROOT = Path(__file__).resolve().parent.parent
 

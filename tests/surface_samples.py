@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from fractalview.camera_frame import view_frame
+from fractalview.model.camera_frame import view_frame
 
 COARSE = 512  # samples along each ray, to find the first one inside the set
 BISECTIONS = 40  # halvings of the last outside-to-inside step: to 1e-14 of the bound's diameter

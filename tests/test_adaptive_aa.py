@@ -3,8 +3,9 @@
 import numpy as np
 import pytest
 
-from fractalview import adaptive_aa, load_scene
-from fractalview.paths import scenes_dir
+from fractalview.rendering import adaptive_aa
+from fractalview import load_scene
+from fractalview.library.paths import scenes_dir
 
 
 def test_standard_error_is_that_of_the_mean_per_pixel():

@@ -15,8 +15,9 @@ import pytest
 from PIL import Image
 
 import fractalview
-from fractalview import animate, files
-from fractalview.files import OutputError
+from fractalview.outputs import animate
+from fractalview.formats import files
+from fractalview.formats.files import OutputError
 from conftest import ROOT
 
 av = pytest.importorskip("av")
@@ -81,9 +82,9 @@ def decoded(path: Path) -> list[np.ndarray]:
 
 def still(scene_file: Path, index: int, quality: str | None = None, size=(W, H), fps: float = 6.0) -> np.ndarray:
     """Frame `index` as a still render of the scene at its time, 8-bit."""
-    from fractalview.animation import scene_at
-    from fractalview.image_io import to_8bit
-    from fractalview.presets import with_preset
+    from fractalview.playback import scene_at
+    from fractalview.outputs.image_io import to_8bit
+    from fractalview.model.presets import with_preset
 
     scene = scene_at(fractalview.load_scene(scene_file), index / fps)
     if quality:

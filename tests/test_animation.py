@@ -13,14 +13,14 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
-from fractalview.animation import animation_of, frame_times, scene_at
+from fractalview.playback import animation_of, frame_times, scene_at
 from fractalview.animation.curves import EASES, Curve, eased
 from fractalview.animation.rotations import RotationCurve, exp, to_matrix
-from fractalview.paths import scenes_dir
+from fractalview.library.paths import scenes_dir
 from fractalview.reference import mandelbulb as mandelbulb_reference
-from fractalview.scene import SceneError, scene_from_dict
-from fractalview.scene_io import load_scene, scene_from_toml, scene_to_toml
-from fractalview.shader_build import structure_key
+from fractalview.model.scene import SceneError, scene_from_dict
+from fractalview.model.scene_io import load_scene, scene_from_toml, scene_to_toml
+from fractalview.compose.shader_build import structure_key
 
 BULB = 'fractal = "mandelbulb"\n[effects]\nfog = { density = 0.1 }\norbit_trap = {}\n'
 OBJECTS = """

@@ -7,7 +7,7 @@ import csv
 import math
 
 from fractalview.bench import explorer
-from fractalview.paths import scenes_dir
+from fractalview.library.paths import scenes_dir
 
 
 def test_a_short_session_records_every_phase(renderer, tmp_path):

@@ -14,12 +14,13 @@ import pytest
 from PIL import Image
 
 import fractalview
-from fractalview import band_files, big_render, catalog, exr_io
-from fractalview.exr_stream import FLOAT, HALF, ExrStream
-from fractalview.files import OutputError
-from fractalview.image_io import to_8bit
-from fractalview.png_stream import PngStream, quantized
-from fractalview.presets import with_preset
+from fractalview.outputs import band_files, big_render, exr_io
+from fractalview.library import catalog
+from fractalview.formats.exr_stream import FLOAT, HALF, ExrStream
+from fractalview.formats.files import OutputError
+from fractalview.outputs.image_io import to_8bit
+from fractalview.formats.png_stream import PngStream, quantized
+from fractalview.model.presets import with_preset
 from conftest import scene_of
 from test_outputs import decode_png16
 

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from fractalview import catalog
+from fractalview.library import catalog
 from conftest import ROOT
 
 

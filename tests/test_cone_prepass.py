@@ -7,10 +7,10 @@ import math
 import numpy as np
 import pytest
 
-from fractalview import cone
+from fractalview.rendering import cone
 from fractalview.bench.accuracy import REFERENCE, with_quality
-from fractalview.renderer import _read
-from fractalview.shader_build import fragment_source
+from fractalview.rendering.renderer import _read
+from fractalview.compose.shader_build import fragment_source
 from conftest import scene_of
 
 W, H = 64, 40

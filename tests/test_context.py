@@ -3,8 +3,8 @@
 import moderngl
 import pytest
 
-from fractalview import context
-from fractalview.context import ContextError
+from fractalview.rendering import context
+from fractalview.rendering.context import ContextError
 
 
 def test_without_egl_the_platforms_own_context_is_used(monkeypatch):

@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from fractalview.declarations import DeclarationError, ValueProblem, parse_unit
+from fractalview.library.declarations import DeclarationError, ValueProblem, parse_unit
 
 TEXT = '''\
 // @fractal "A test fractal"

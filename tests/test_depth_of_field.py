@@ -9,10 +9,10 @@ import math
 import numpy as np
 import pytest
 
-from fractalview import cone, lens
-from fractalview import renderer as renderer_module
-from fractalview.renderer import _jitter
-from fractalview.scene import SceneError, scene_from_dict
+from fractalview.rendering import cone, lens
+from fractalview.rendering import renderer as renderer_module
+from fractalview.rendering.renderer import _jitter
+from fractalview.model.scene import SceneError, scene_from_dict
 from conftest import assert_finite_frame, imgui_frames, scene_of
 
 W, H = 48, 27

@@ -7,11 +7,11 @@ import shutil
 import numpy as np
 import pytest
 
-from fractalview import catalog
-from fractalview.declarations import parse_unit
-from fractalview.paths import shaders_dir
-from fractalview.scene import scene_from_dict
-from fractalview.shader_build import STAGES, ShaderError, fragment_source, stage_defines
+from fractalview.library import catalog
+from fractalview.library.declarations import parse_unit
+from fractalview.library.paths import shaders_dir
+from fractalview.model.scene import scene_from_dict
+from fractalview.compose.shader_build import STAGES, ShaderError, fragment_source, stage_defines
 from conftest import scene_of
 
 EFFECT_FILES = sorted((shaders_dir() / "effects").glob("*.glsl"))

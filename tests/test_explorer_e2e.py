@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import fractalview
-from fractalview.animation import scene_at
+from fractalview.playback import scene_at
 from fractalview.reference import reference
 from conftest import ROOT
 from e2e_x11 import Explorer, XServer, image, surface_share, wait_for

@@ -6,9 +6,9 @@ from __future__ import annotations
 
 import fractalview
 import test_explorer_e2e as e2e
-from fractalview import catalog
-from fractalview.formula_new import create
-from fractalview.image_io import save_png
+from fractalview.library import catalog
+from fractalview.formulas.new import create
+from fractalview.outputs.image_io import save_png
 from test_explorer_e2e import centre
 
 x, snapshot, explorers = e2e.x, e2e.snapshot, e2e.explorers  # its fixtures: one X server, a snapshot of the checkout

@@ -6,8 +6,16 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from fractalview.explorer.layout import (AREA_MIN, PANEL_MIN, SPLITTER, Rect, arrange, default_panel_width,
-                                         panel_width, viewport)
+from fractalview.explorer.layout import (
+    AREA_MIN,
+    PANEL_MIN,
+    SPLITTER,
+    Rect,
+    arrange,
+    default_panel_width,
+    panel_width,
+    viewport,
+)
 from fractalview.explorer.progressive import Status
 from fractalview.explorer.status_bar import ELLIPSIS, fit, status_text
 from conftest import scene_of

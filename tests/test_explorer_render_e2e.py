@@ -9,7 +9,7 @@ import OpenEXR
 
 import fractalview
 import test_explorer_e2e as e2e
-from fractalview.presets import with_preset
+from fractalview.model.presets import with_preset
 from test_explorer_e2e import centre
 
 x, snapshot, explorers = e2e.x, e2e.snapshot, e2e.explorers  # its fixtures: one X server, a snapshot of the checkout

@@ -9,12 +9,20 @@ import numpy as np
 import pytest
 
 from fractalview.explorer import bookmarks as bookmarks_module
-from fractalview.explorer.confirm import CANCEL, DISCARD, OVERWRITE, QUIT, REPLACE, SAVE, Confirmations, \
-    unsaved_changes
+from fractalview.explorer.confirm import (
+    CANCEL,
+    DISCARD,
+    OVERWRITE,
+    QUIT,
+    REPLACE,
+    SAVE,
+    Confirmations,
+    unsaved_changes,
+)
 from fractalview.explorer.flight_history import FlightHistory
 from fractalview.explorer.surface import bounded, distance_function
-from fractalview.scene import scene_from_dict
-from fractalview.scene_io import load_scene
+from fractalview.model.scene import scene_from_dict
+from fractalview.model.scene_io import load_scene
 from conftest import ROOT, scene_of
 
 

@@ -14,7 +14,7 @@ from fractalview.explorer import file_dialogs, settings
 from fractalview.explorer.fractal_switch import own_scene, switched
 from fractalview.explorer.recent_files import LIMIT, RecentFiles
 from fractalview.explorer.scene_list import about, shipped_scenes
-from fractalview.scene import SceneError
+from fractalview.model.scene import SceneError
 from conftest import ROOT
 
 SCENES = ROOT / "scenes"

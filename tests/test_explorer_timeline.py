@@ -6,12 +6,12 @@ from __future__ import annotations
 import pytest
 
 import fractalview
-from fractalview.animation import scene_at
+from fractalview.playback import scene_at
 from fractalview.explorer.progressive import MOVING, Scheduler
-from fractalview.animation.shutter import offset
+from fractalview.playback.shutter import offset
 from fractalview.explorer.timeline import NEW_DURATION, Timeline
 from fractalview.explorer.undo import UndoStack
-from fractalview.scene import SceneError, scene_from_dict
+from fractalview.model.scene import SceneError, scene_from_dict
 from conftest import ROOT
 
 MORPH = ROOT / "scenes" / "anim_power_morph.toml"

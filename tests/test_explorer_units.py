@@ -12,16 +12,16 @@ import numpy as np
 import pytest
 
 import fractalview
-from fractalview import catalog
+from fractalview.library import catalog
 from fractalview.explorer import bookmarks as bookmarks_module
 from fractalview.explorer import hot_reload, screenshots, settings
 from fractalview.explorer.camera_controller import MIN_DISTANCE, ORBIT, CameraController, Movement, basis
 from fractalview.explorer.effect_costs import WITH, EffectCosts
 from fractalview.explorer.progressive import CONVERGED, MOVING, REFINING, Scheduler, plan_tiles
 from fractalview.explorer.undo import UndoStack
-from fractalview.files import OutputError
-from fractalview.renderer import _jitter
-from fractalview.scene import SceneError
+from fractalview.formats.files import OutputError
+from fractalview.rendering.renderer import _jitter
+from fractalview.model.scene import SceneError
 from conftest import ROOT, scene_of
 
 EXPLORER = ROOT / "src" / "fractalview" / "explorer"
@@ -616,13 +616,13 @@ def test_programs_keep_the_last_good_one_when_a_shader_breaks(renderer, monkeypa
         return text.replace("{", "{ this is not glsl;", 1) if name == "core/lighting.glsl" else text
 
     monkeypatch.setattr(catalog, "read_shader", broken)
-    programs.invalidate()
+    catalog.reload()  # as a hot reload does: the library's next generation
     compiled = renderer.compilations
     assert programs.get(scene) is good
     assert re.search(r"shaders/core/lighting\.glsl:\d+", programs.error), programs.error
     assert programs.get(scene) is good and renderer.compilations == compiled  # not retried every frame
     monkeypatch.setattr(catalog, "read_shader", original)
-    programs.invalidate()
+    catalog.reload()
     assert programs.get(scene) is not None and programs.error == ""
 
 

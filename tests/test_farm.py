@@ -17,12 +17,12 @@ import pytest
 from PIL import Image
 
 import fractalview
-from fractalview import animate
+from fractalview.outputs import animate
 from fractalview.farm import cluster
 from fractalview.farm.poster import regions, render_poster
-from fractalview.image_io import png_bytes
-from fractalview.scene import scene_from_dict
-from fractalview.scene_io import scene_to_toml
+from fractalview.outputs.image_io import png_bytes
+from fractalview.model.scene import scene_from_dict
+from fractalview.model.scene_io import scene_to_toml
 from conftest import ROOT
 
 distributed = pytest.importorskip("distributed")  # make test installs the [farm] extra: this never skips there
@@ -91,7 +91,7 @@ def test_a_poster_from_tiles_is_byte_identical(farm):
 def test_a_poster_on_workers_streams_in_bands_with_a_checkpoint_and_resumes(farm, tmp_path, monkeypatch):
     """The farm draws big_render's bands (FarmRenderer), so its PNG streams, keeps finished bands and
     resumes as a render here does: the same pixels as the in-process render, the first band not redrawn."""
-    from fractalview import big_render
+    from fractalview.outputs import big_render
     from fractalview.farm.poster import FarmRenderer
 
     monkeypatch.setattr(big_render, "BAND_BYTES", 64 * 12 * 16)  # bands of 16 rows at 64 wide

@@ -15,11 +15,13 @@ import pytest
 from PIL import Image
 
 import fractalview
-from fractalview import animate, catalog, formula_embed, paths
+from fractalview.outputs import animate
+from fractalview.library import catalog, paths
+from fractalview.formulas import embed as formula_embed
 from fractalview.farm import cluster
 from fractalview.farm.poster import FarmRenderer
-from fractalview.image_io import save_png, to_8bit
-from fractalview.paths import shaders_dir
+from fractalview.outputs.image_io import save_png, to_8bit
+from fractalview.library.paths import shaders_dir
 
 distributed = pytest.importorskip("distributed")  # make test installs the [farm] extra: this never skips there
 
@@ -137,7 +139,7 @@ def test_the_cli_renders_a_scene_with_a_formula_beside_it_on_two_workers(tmp_pat
 
 def test_a_worker_in_the_clients_own_process_keeps_the_clients_catalogue(fresh, renderer, tmp_path):
     from fractalview.farm.tasks import render_pixels, shader_key
-    from fractalview.scene_io import scene_to_toml
+    from fractalview.model.scene_io import scene_to_toml
 
     scene = scene_beside(tmp_path / "project", blob())
     sent = formula_embed.carried(scene)

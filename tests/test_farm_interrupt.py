@@ -22,7 +22,7 @@ psutil = pytest.importorskip("psutil")
 
 ORBIT = ROOT / "scenes" / "anim_menger_orbit.toml"
 # bands of 4 rows (BAND_BYTES at 32 pixels wide), so that a 32x2048 render has a checkpoint of many bands
-RENDER = ("import sys; from fractalview import big_render; big_render.BAND_BYTES = 32 * 12 * 4; "
+RENDER = ("import sys; from fractalview.outputs import big_render; big_render.BAND_BYTES = 32 * 12 * 4; "
           "from fractalview.cli import main; sys.exit(main(sys.argv[1:]))")
 WAIT_S = 240
 

@@ -11,7 +11,7 @@ from PIL import Image
 
 import fractalview
 from fractalview.explorer.file_render import FileRender, Order, command
-from fractalview.presets import with_preset
+from fractalview.model.presets import with_preset
 from e2e_x11 import wait_for
 
 from conftest import scene_of

@@ -9,8 +9,8 @@ import threading
 
 import pytest
 
-from fractalview import files
-from fractalview.files import OutputError, write_atomically
+from fractalview.formats import files
+from fractalview.formats.files import OutputError, write_atomically
 
 
 def leftovers(folder):

@@ -10,11 +10,11 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
-from fractalview.animation import scene_at
-from fractalview.animation.flight import MIN_UP_ANGLE, SPACING, Sample, smoothed_keys, with_flight
-from fractalview.camera_frame import view_frame
-from fractalview.scene import SceneError
-from fractalview.scene_io import load_scene, scene_from_toml, scene_to_toml
+from fractalview.playback import scene_at
+from fractalview.playback.flight import MIN_UP_ANGLE, SPACING, Sample, smoothed_keys, with_flight
+from fractalview.model.camera_frame import view_frame
+from fractalview.model.scene import SceneError
+from fractalview.model.scene_io import load_scene, scene_from_toml, scene_to_toml
 
 OMEGA = 2 * math.pi / 6  # one turn of the circle in 6 s
 UP = (0.0, 0.0, 1.0)

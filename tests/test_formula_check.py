@@ -9,9 +9,10 @@ import re
 
 import pytest
 
-from fractalview import catalog, cli
-from fractalview.formula_new import create
-from fractalview.paths import shaders_dir
+from fractalview.library import catalog
+from fractalview import cli
+from fractalview.formulas.new import create
+from fractalview.library.paths import shaders_dir
 
 RAYS = ["--rays", "48"]
 

@@ -12,11 +12,11 @@ import sys
 import pytest
 
 import fractalview
-from fractalview import catalog
-from fractalview.formula_new import create
-from fractalview.paths import shaders_dir
-from fractalview.scene import SceneError
-from fractalview.shader_build import fragment_source
+from fractalview.library import catalog
+from fractalview.formulas.new import create
+from fractalview.library.paths import shaders_dir
+from fractalview.model.scene import SceneError
+from fractalview.compose.shader_build import fragment_source
 
 TEMPLATE = (shaders_dir() / "templates" / "fractal.glsl").read_text()
 MARK = "// beside the scene\n"

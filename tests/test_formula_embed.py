@@ -8,12 +8,14 @@ import pytest
 from PIL import Image
 
 import fractalview
-from fractalview import catalog, cli, formula_embed, paths
-from fractalview.formula_embed import EmbeddedCodeError
-from fractalview.formula_new import create
-from fractalview.image_io import save_png
-from fractalview.scene import SceneError
-from fractalview.scene_io import PNG_SCENE_KEY, embedded_scene_text
+from fractalview.library import catalog, paths
+from fractalview import cli
+from fractalview.formulas import embed as formula_embed
+from fractalview.formulas.embed import EmbeddedCodeError
+from fractalview.formulas.new import create
+from fractalview.outputs.image_io import save_png
+from fractalview.model.scene import SceneError
+from fractalview.model.scene_io import PNG_SCENE_KEY, embedded_scene_text
 
 
 @pytest.fixture
@@ -58,8 +60,8 @@ def test_a_png_reopens_on_a_machine_without_the_formula_once_its_code_is_allowed
 
 
 def test_only_the_users_formulas_travel(machine, renderer, tmp_path):
-    plain = fractalview.load_scene(fractalview.paths.default_scene())
-    assert embedded_scene_text(plain) == fractalview.scene_io.scene_to_toml(plain)
+    plain = fractalview.load_scene(fractalview.library.paths.default_scene())
+    assert embedded_scene_text(plain) == fractalview.model.scene_io.scene_to_toml(plain)
     shape_scene = fractalview.load_scene(create("shape", "carried_box")[1])
     text = embedded_scene_text(shape_scene)
     assert "[formulas.carried_box]" in text and 'kind = "shape"' in text and "carried_box_de(vec3 p)" in text
@@ -82,13 +84,13 @@ def test_a_hostile_formulas_table_is_refused_in_one_line(machine, tmp_path, tabl
     formula_embed.allow()
     text = 'fractal = "bad"\n' + table
     with pytest.raises(SceneError, match=message) as refused:
-        fractalview.scene_io.scene_from_toml(text, "shot.png (embedded scene)")
+        fractalview.model.scene_io.scene_from_toml(text, "shot.png (embedded scene)")
     assert "\n" not in str(refused.value)
     assert "bad" not in catalog.fractals() and "evil" not in str(list(paths.formula_roots()))
 
 
 def test_the_key_of_the_embedded_scene_is_the_pngs(machine, renderer, tmp_path):
-    from fractalview import png_text
+    from fractalview.formats import png_text
 
     png, _ = shot(renderer, fractalview.load_scene(create("fractal", "keyed")[1]), tmp_path / "k.png")
     with open(png, "rb") as handle:
@@ -109,5 +111,5 @@ def test_a_yes_to_one_picture_leaves_the_command_lines_permission_as_it_was():
 
 def test_a_users_shape_named_as_a_shipped_fractal_does_not_travel_with_that_fractal(machine):
     create("shape", "menger")  # shapes and fractals are named apart
-    plain = fractalview.load_scene(fractalview.paths.scenes_dir() / "menger.toml")
-    assert embedded_scene_text(plain) == fractalview.scene_io.scene_to_toml(plain)
+    plain = fractalview.load_scene(fractalview.library.paths.scenes_dir() / "menger.toml")
+    assert embedded_scene_text(plain) == fractalview.model.scene_io.scene_to_toml(plain)

@@ -20,12 +20,14 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 from PIL import Image, PngImagePlugin
 
 import fractalview
-from fractalview import catalog, palettes
+from fractalview.library import catalog
+from fractalview.model import palettes
 from fractalview.explorer import bookmarks as bookmarks_module
-from fractalview.hybrid_build import slot_unit
+from fractalview.compose.hybrid_build import slot_unit
 from fractalview.explorer import settings as explorer_settings
-from fractalview.scene import CAMERA, HYBRID, SHADER_SECTIONS, SceneError, section_params
-from fractalview.scene_io import PNG_SCENE_KEY
+from fractalview.model.scene import HYBRID, SceneError
+from fractalview.model.sections import CAMERA, SHADER_SECTIONS, section_params
+from fractalview.model.scene_io import PNG_SCENE_KEY
 from conftest import assert_finite_frame, scene_of
 
 CASES = settings(max_examples=int(os.environ.get("FRACTALVIEW_FUZZ_CASES", 200)), deadline=None,

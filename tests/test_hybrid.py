@@ -8,13 +8,13 @@ import numpy as np
 import pytest
 
 import fractalview
-from fractalview import hybrid_build
-from fractalview.hybrid_build import schedule
-from fractalview.paths import scenes_dir
+from fractalview.compose import hybrid_build
+from fractalview.compose.hybrid_build import schedule
+from fractalview.library.paths import scenes_dir
 from fractalview.reference import scene_reference
-from fractalview.scene import SceneError, scene_from_dict
-from fractalview.scene_io import scene_from_toml, scene_to_toml
-from fractalview.shader_build import fragment_source
+from fractalview.model.scene import SceneError, scene_from_dict
+from fractalview.model.scene_io import scene_from_toml, scene_to_toml
+from fractalview.compose.shader_build import fragment_source
 from conftest import assert_finite_frame, imgui_frames
 
 LEGACY = scenes_dir() / "hybrid_mandelbox_mandelbulb.toml"  # the older [hybrid] form: formula = NAME

@@ -10,9 +10,9 @@ import shutil
 import numpy as np
 import pytest
 
-from fractalview.paths import shaders_dir
-from fractalview.renderer import Renderer
-from fractalview.scene import SceneError, scene_from_dict
+from fractalview.library.paths import shaders_dir
+from fractalview.rendering.renderer import Renderer
+from fractalview.model.scene import SceneError, scene_from_dict
 from conftest import assert_finite_frame, scene_of
 
 SIZE = (32, 18)

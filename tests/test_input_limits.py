@@ -22,9 +22,9 @@ import numpy as np
 import pytest
 
 import fractalview
-from fractalview.image_io import save_png
-from fractalview.scene import SceneError
-from fractalview.scene_io import PNG_SCENE_KEY, load_scene, scene_from_toml, scene_to_toml
+from fractalview.outputs.image_io import save_png
+from fractalview.model.scene import SceneError
+from fractalview.model.scene_io import PNG_SCENE_KEY, load_scene, scene_from_toml, scene_to_toml
 from conftest import ROOT, scene_of
 
 PACKAGE = Path(fractalview.__file__).parent
@@ -88,7 +88,7 @@ def one_line_error(result, *expected: str) -> None:
 
 MEASURE = """
 import resource, sys, time
-from fractalview.scene_io import load_scene
+from fractalview.model.scene_io import load_scene
 before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 start = time.perf_counter()
 scene = load_scene(sys.argv[1])
@@ -278,7 +278,7 @@ def test_a_closed_pipe_ends_quietly():
 
 def test_importing_fractalview_and_its_cli_is_cheap():
     code = ("import sys, fractalview, fractalview.cli; heavy = {'numpy', 'moderngl', 'PIL', 'argparse', "
-            "'tomllib', 'fractalview.scene'}; print(sorted(heavy & set(sys.modules)))")
+            "'tomllib', 'fractalview.model.scene'}; print(sorted(heavy & set(sys.modules)))")
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert result.stdout.strip() == "[]", result.stdout + result.stderr
     assert fractalview.__all__ == ["Frame", "Scene", "SceneError", "load_scene", "save_scene", "save_png",

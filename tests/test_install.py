@@ -13,7 +13,7 @@ def test_wheel_install_finds_shaders_and_scenes(tmp_path):
     assert (target / "fractalview/shaders/core/march.glsl").is_file()
     assert (target / "fractalview/scenes/mandelbulb.toml").is_file()
     assert (target / "fractalview/palettes/fire.toml").is_file()
-    code = ("import fractalview.paths as p, fractalview.catalog as c;"
+    code = ("import fractalview.library.paths as p, fractalview.library.catalog as c;"
             "print(p.shaders_dir()); print(sorted(c.fractals()))")
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=tmp_path,
                             env={"PYTHONPATH": str(target), "PATH": "/usr/bin:/bin"}, timeout=60)

@@ -11,11 +11,11 @@ import re
 import numpy as np
 import pytest
 
-from fractalview import light_edits
-from fractalview.camera_frame import view_frame
-from fractalview.scene import SceneError, scene_from_dict
-from fractalview.scene_io import scene_from_toml, scene_to_toml
-from fractalview.shader_build import fragment_source
+from fractalview.model import light_edits
+from fractalview.model.camera_frame import view_frame
+from fractalview.model.scene import SceneError, scene_from_dict
+from fractalview.model.scene_io import scene_from_toml, scene_to_toml
+from fractalview.compose.shader_build import fragment_source
 from conftest import assert_finite_frame, scene_of
 
 SIZE = (32, 18)
@@ -266,8 +266,8 @@ def test_lights_in_a_fractal_scene_and_where_the_maths_is_at_its_edge(renderer):
 
 def test_keys_move_a_light_and_never_its_structure():
     """lights[i].KEY drives a light's uniforms in an animation; its kind and shadows are compiled in."""
-    from fractalview.animation import scene_at
-    from fractalview.shader_build import structure_key
+    from fractalview.playback import scene_at
+    from fractalview.compose.shader_build import structure_key
 
     text = scene_to_toml(ground(ball(), lights=[point([2.0, 0.0, 1.0], shadows=True)], effects={"soft_shadows": {}}))
     keys = ('\n[animation]\nduration = 2.0\n[[keys]]\ntime = 0.0\n"lights[0]".position = [2.0, 0.0, 1.0]\n'

@@ -5,7 +5,7 @@ cos n lat sin n phi, sin n lat)."""
 
 import numpy as np
 
-from fractalview import catalog
+from fractalview.library import catalog
 from fractalview.reference import mandelbulb
 from conftest import scene_of
 

@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from fractalview.presets import presets, with_preset
-from fractalview.scene import SceneError
+from fractalview.model.presets import presets, with_preset
+from fractalview.model.scene import SceneError
 from conftest import assert_finite_frame, scene_of
 
 W, H = 64, 36

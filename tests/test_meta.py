@@ -3,10 +3,11 @@
 import moderngl
 import pytest
 
-from fractalview import catalog
-from fractalview.paths import scenes_dir, shaders_dir
+from fractalview.library import catalog
+from fractalview.library.paths import scenes_dir, shaders_dir
 from fractalview.reference import reference
-from fractalview.scene import HYBRID, SHADER_SECTIONS
+from fractalview.model.scene import HYBRID
+from fractalview.model.sections import SHADER_SECTIONS
 from conftest import fractal_names, glsl_globals, scene_of
 
 

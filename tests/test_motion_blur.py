@@ -14,11 +14,11 @@ import pytest
 from PIL import Image
 
 import fractalview
-from fractalview import animate
-from fractalview.animation import sample_scenes, sample_times, scene_at
-from fractalview.renderer import _jitter, _read
-from fractalview.scene import SceneError
-from fractalview.scene_io import scene_from_toml, scene_to_toml
+from fractalview.outputs import animate
+from fractalview.playback import sample_scenes, sample_times, scene_at
+from fractalview.rendering.renderer import _jitter, _read
+from fractalview.model.scene import SceneError
+from fractalview.model.scene_io import scene_from_toml, scene_to_toml
 
 W, H = 48, 32
 AA = 8

@@ -7,8 +7,8 @@ sampling (tests/test_reference.py) sees few of these points, since most of the b
 import numpy as np
 import pytest
 
-from fractalview import catalog
-from fractalview.hybrid_build import chain
+from fractalview.library import catalog
+from fractalview.compose.hybrid_build import chain
 from fractalview.reference import reference, scene_reference
 from conftest import scene_of, scenes_dir
 from surface_samples import near_surface, overshooting

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import pytest
 
-from fractalview import object_edits as edits
-from fractalview.scene import SceneError, scene_from_dict
-from fractalview.scene_io import scene_from_toml, scene_to_toml
+from fractalview.model import object_edits as edits
+from fractalview.model.scene import SceneError, scene_from_dict
+from fractalview.model.scene_io import scene_from_toml, scene_to_toml
 from conftest import scene_of
 
 

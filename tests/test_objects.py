@@ -8,12 +8,12 @@ import numpy as np
 import pytest
 
 import fractalview
-from fractalview import catalog
-from fractalview.paths import scenes_dir
+from fractalview.library import catalog
+from fractalview.library.paths import scenes_dir
 from fractalview.reference import scene_reference
-from fractalview.scene import SceneError, scene_from_dict
-from fractalview.scene_io import scene_from_toml, scene_to_toml
-from fractalview.shader_build import fragment_source
+from fractalview.model.scene import SceneError, scene_from_dict
+from fractalview.model.scene_io import scene_from_toml, scene_to_toml
+from fractalview.compose.shader_build import fragment_source
 from conftest import assert_finite_frame
 
 CAMERA = {"position": [4.0, 3.0, 2.5], "target": [0.0, 0.0, 0.0], "up": [0.0, 0.0, 1.0]}

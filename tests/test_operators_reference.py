@@ -18,8 +18,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from fractalview.declarations import parse_unit
-from fractalview.paths import shaders_dir
+from fractalview.library.declarations import parse_unit
+from fractalview.library.paths import shaders_dir
 from conftest import RecordingParams, glsl_globals
 
 KINDS = {"operators": "operator", "deform": "deform", "domain": "domain"}

@@ -17,14 +17,14 @@ import pytest
 from PIL import Image
 
 import fractalview
-from fractalview import passes as pass_names
-from fractalview import png16, png_stream
-from fractalview.camera_frame import view_frame
-from fractalview.exr_io import save_exr
-from fractalview.frame import Frame
-from fractalview.image_io import save_png
-from fractalview.scene import SceneError, scene_from_dict
-from fractalview.scene_io import EXR_SCENE_KEY, PNG_SCENE_KEY, load_scene, scene_to_toml
+from fractalview.outputs import passes as pass_names
+from fractalview.formats import png16, png_stream
+from fractalview.model.camera_frame import view_frame
+from fractalview.outputs.exr_io import save_exr
+from fractalview.rendering.frame import Frame
+from fractalview.outputs.image_io import save_png
+from fractalview.model.scene import SceneError, scene_from_dict
+from fractalview.model.scene_io import EXR_SCENE_KEY, PNG_SCENE_KEY, load_scene, scene_to_toml
 from conftest import ROOT, scene_of
 
 OpenEXR = pytest.importorskip("OpenEXR")
@@ -363,7 +363,7 @@ OTHER = attribute(b"compression", b"compression", b"\x03")
 
 HOSTILE = {
     "no scene": (exr_file(OTHER), "this EXR carries no fractalview scene"),
-    "cut in the scene": (exr_file(OTHER, SCENE)[:-8], "attribute 'fractalview.scene' at byte 37 claims 19 bytes, "
+    "cut in the scene": (exr_file(OTHER, SCENE)[:-8], "attribute 'fractalview.model.scene' at byte 37 claims 19 bytes, "
                          "past the end of the file"),
     "no end of header": (exr_file(OTHER, SCENE, end=b""), "the header ends inside an attribute name"),
     "cut in a type": (exr_file(OTHER)[:23], "the header ends inside the type of attribute 'compression'"),
@@ -415,7 +415,7 @@ def test_an_exr_header_is_found_past_long_names_and_through_a_pipe(tmp_path):
     data = exr_file(OTHER, SCENE)[:-8]  # a stream cannot be measured first: it ends inside the value
     writer = threading.Thread(target=write, daemon=True)
     writer.start()
-    refused(fifo, "scene.fifo: unreadable EXR: the header ends inside attribute 'fractalview.scene'")
+    refused(fifo, "scene.fifo: unreadable EXR: the header ends inside attribute 'fractalview.model.scene'")
     writer.join(10)
 
 

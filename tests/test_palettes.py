@@ -6,11 +6,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from fractalview import oklab, palettes
+from fractalview.model import oklab, palettes
 from fractalview.explorer import palette_edits
-from fractalview.image_io import save_png
-from fractalview.scene import SceneError
-from fractalview.scene_io import load_scene, save_scene, scene_from_toml
+from fractalview.outputs.image_io import save_png
+from fractalview.model.scene import SceneError
+from fractalview.model.scene_io import load_scene, save_scene, scene_from_toml
 from conftest import assert_finite_frame, imgui_frames, scene_of
 
 W, H = 48, 27
@@ -190,7 +190,7 @@ def test_the_preview_is_the_gradient_and_the_cosine_ramp():
 
 def test_the_panel_draws_the_editor_with_its_widgets_recorded():
     from fractalview.explorer.panel import Panel
-    from fractalview.scene import section_params
+    from fractalview.model.sections import section_params
 
     recorded = {}
     with imgui_frames() as frame:

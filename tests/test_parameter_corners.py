@@ -10,7 +10,7 @@ import itertools
 
 import pytest
 
-from fractalview import catalog
+from fractalview.library import catalog
 from conftest import scene_of
 from test_stability import bare
 

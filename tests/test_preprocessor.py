@@ -2,7 +2,7 @@
 
 import pytest
 
-from fractalview.preprocessor import PreprocessError, compose
+from fractalview.library.preprocessor import PreprocessError, compose
 
 
 def loader(files):

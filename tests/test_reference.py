@@ -5,8 +5,8 @@ import re
 import numpy as np
 import pytest
 
-from fractalview import catalog
-from fractalview.paths import shaders_dir
+from fractalview.library import catalog
+from fractalview.library.paths import shaders_dir
 from fractalview.reference import reference
 from conftest import fractal_names, scene_of
 

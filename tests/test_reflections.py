@@ -8,9 +8,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from fractalview import cone
-from fractalview.scene import scene_from_dict
-from fractalview.shader_build import fragment_source
+from fractalview.rendering import cone
+from fractalview.model.scene import scene_from_dict
+from fractalview.compose.shader_build import fragment_source
 from conftest import assert_finite_frame, scene_of
 
 SIZE = (32, 18)

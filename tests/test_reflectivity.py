@@ -7,8 +7,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from fractalview import tree_build
-from fractalview.scene import SceneError, scene_from_dict
+from fractalview.compose import tree_build
+from fractalview.model.scene import SceneError, scene_from_dict
 from conftest import scene_of
 
 SIZE = (64, 36)

@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 
 import fractalview
-from fractalview import catalog
-from fractalview.paths import scenes_dir
-from fractalview.shader_build import ShaderError
+from fractalview.library import catalog
+from fractalview.library.paths import scenes_dir
+from fractalview.compose.shader_build import ShaderError
 from conftest import assert_finite_frame, fractal_names, scene_of
 
 W, H = 48, 27

@@ -12,11 +12,12 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from fractalview import cli, render_record
-from fractalview.image_io import save_png
-from fractalview.png_stream import PngStream
-from fractalview.scene_io import PNG_SCENE_KEY, embedded_scene_text, load_scene
-from fractalview.tiff_stream import MARKER, RECORD_TAG, TiffStream
+from fractalview import cli
+from fractalview.outputs import render_record
+from fractalview.outputs.image_io import save_png
+from fractalview.formats.png_stream import PngStream
+from fractalview.model.scene_io import PNG_SCENE_KEY, embedded_scene_text, load_scene
+from fractalview.formats.tiff_stream import MARKER, RECORD_TAG, TiffStream
 from conftest import ROOT, scene_of
 
 MENGER = str(ROOT / "scenes" / "menger.toml")

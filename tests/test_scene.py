@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from fractalview import catalog
-from fractalview.image_io import save_png
-from fractalview.scene import SceneError, scene_from_dict
-from fractalview.scene_io import load_scene, save_scene, scene_from_toml, scene_to_toml
+from fractalview.library import catalog
+from fractalview.outputs.image_io import save_png
+from fractalview.model.scene import SceneError, scene_from_dict
+from fractalview.model.scene_io import load_scene, save_scene, scene_from_toml, scene_to_toml
 from conftest import ROOT, fractal_names, scene_of
 
 MINIMAL = 'fractal = "mandelbulb"\n'

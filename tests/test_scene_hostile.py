@@ -8,12 +8,12 @@ import pickle
 import numpy as np
 import pytest
 
-from fractalview import catalog
-from fractalview.declarations import Param, ValueProblem
+from fractalview.library import catalog
+from fractalview.library.declarations import Param, ValueProblem
 from fractalview.messages import NAME_WIDTH, shown_name
-from fractalview.paths import scenes_dir
-from fractalview.scene import SceneError, scene_from_dict
-from fractalview.scene_io import load_scene, scene_from_toml, scene_to_toml
+from fractalview.library.paths import scenes_dir
+from fractalview.model.scene import SceneError, scene_from_dict
+from fractalview.model.scene_io import load_scene, scene_from_toml, scene_to_toml
 
 MINIMAL = 'fractal = "mandelbulb"\n'
 HUGE = "1" + "0" * 400  # an integer no float can hold

@@ -4,8 +4,8 @@ import re
 
 import pytest
 
-from fractalview import catalog
-from fractalview.shader_build import effect_stages, fragment_source
+from fractalview.library import catalog
+from fractalview.compose.shader_build import effect_stages, fragment_source
 from conftest import scene_of
 
 

@@ -6,7 +6,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from fractalview import catalog
+from fractalview.library import catalog
 from fractalview.reference import reference
 from conftest import assert_finite_frame, fractal_names, scene_of
 
@@ -102,7 +102,7 @@ def test_random_parameter_combinations_render_finite(renderer, name):
         scene = bare(scene_of(name))
         data = scene.to_dict()
         data["params"].update({k: list(v) if isinstance(v, tuple) else v for k, v in values.items()})
-        from fractalview.scene import scene_from_dict
+        from fractalview.model.scene import scene_from_dict
 
         frame = renderer.render(scene_from_dict(data, "<hypothesis>"), 16, 9)
         assert_finite_frame(frame)
@@ -222,7 +222,7 @@ def test_deep_zoom_is_clean_in_double_and_broken_in_float(renderer):
 
 
 def test_double_precision_is_refused_where_the_de_is_float_only():
-    from fractalview.scene import SceneError
+    from fractalview.model.scene import SceneError
 
     float_only = [n for n, u in catalog.fractals().items() if "double" not in u.attrs.get("precision", "")]
     for name in float_only:

@@ -13,9 +13,10 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from fractalview import load_scene, tiff_text
-from fractalview.scene import SceneError
-from fractalview.tiff_stream import MARKER, TiffStream, needs_big
+from fractalview import load_scene
+from fractalview.formats import tiff_text
+from fractalview.model.scene import SceneError
+from fractalview.formats.tiff_stream import MARKER, TiffStream, needs_big
 from conftest import ROOT, scene_of
 
 
@@ -64,7 +65,7 @@ def test_a_tiff_stream_refuses_rows_that_do_not_fit():
 @pytest.mark.parametrize("big", [False, True])
 def test_the_scene_comes_back_from_the_description(tmp_path, big):
     scene = scene_of("menger")
-    from fractalview.scene_io import embedded_scene_text
+    from fractalview.model.scene_io import embedded_scene_text
 
     path = tmp_path / "s.tif"
     path.write_bytes(tiff(np.zeros((20, 30, 3), np.uint8), 8, big, MARKER + embedded_scene_text(scene)))

@@ -5,8 +5,8 @@ import tomllib
 from hypothesis import given, strategies as st
 
 import fractalview
-from fractalview import toml_text
-from fractalview.scene_io import scene_to_toml
+from fractalview.formats import toml_text
+from fractalview.model.scene_io import scene_to_toml
 
 from conftest import ROOT
 

@@ -8,13 +8,14 @@ import numpy as np
 import pytest
 
 import fractalview
-from fractalview import catalog, cli
-from fractalview.catalog import CatalogError
-from fractalview.declarations import DeclarationError
-from fractalview.formula_new import create
-from fractalview.scene import SceneError
-from fractalview.scene_io import scene_from_toml
-from fractalview.shader_build import ShaderError
+from fractalview.library import catalog
+from fractalview import cli
+from fractalview.library.catalog import CatalogError
+from fractalview.library.declarations import DeclarationError
+from fractalview.formulas.new import create
+from fractalview.model.scene import SceneError
+from fractalview.model.scene_io import scene_from_toml
+from fractalview.compose.shader_build import ShaderError
 
 
 @pytest.fixture
@@ -154,13 +155,13 @@ def test_switching_to_a_users_fractal_takes_the_view_of_the_scene_new_wrote(fold
     from fractalview.explorer.fractal_switch import switched
 
     create("fractal", "switched_to")
-    scene, home, said = switched(fractalview.load_scene(fractalview.paths.default_scene()), "switched_to")
+    scene, home, said = switched(fractalview.load_scene(fractalview.library.paths.default_scene()), "switched_to")
     assert scene.fractal == "switched_to" and list(home["position"]) == [3.0, 2.2, 3.8]
     assert said == "switched_to: its view from switched_to.toml"
 
 
 def test_a_scene_names_a_formula_beside_it_by_its_path_and_saving_keeps_the_link(folders, renderer, tmp_path):
-    from fractalview.scene_io import save_scene
+    from fractalview.model.scene_io import save_scene
 
     beside = tmp_path / "project"
     source, _ = create("fractal", "beside_me", root=tmp_path / "template")  # a file to copy beside a scene

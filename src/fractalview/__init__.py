@@ -14,17 +14,18 @@ imports this package before it can catch a Ctrl-C, and `fractalview list` needs 
 # is a moment when a Ctrl-C would print a traceback from inside this file.
 TYPE_CHECKING = False  # typing.TYPE_CHECKING, without importing typing (type checkers know the name)
 if TYPE_CHECKING:
-    from .frame import Frame
-    from .exr_io import save_exr
-    from .image_io import save_png
-    from .scene import Scene, SceneError
-    from .scene_io import load_scene, save_scene
+    from .model.scene import Scene, SceneError
+    from .model.scene_io import load_scene, save_scene
+    from .outputs.exr_io import save_exr
+    from .outputs.image_io import save_png
+    from .rendering.frame import Frame
 
 __all__ = ["Frame", "Scene", "SceneError", "load_scene", "save_scene", "save_png", "save_exr", "render",
            "default_renderer"]
 
-_LAZY = {"Frame": "frame", "save_png": "image_io", "save_exr": "exr_io", "Scene": "scene", "SceneError": "scene",
-         "load_scene": "scene_io", "save_scene": "scene_io"}
+_LAZY = {"Frame": "rendering.frame", "save_png": "outputs.image_io", "save_exr": "outputs.exr_io",
+         "Scene": "model.scene", "SceneError": "model.scene", "load_scene": "model.scene_io",
+         "save_scene": "model.scene_io"}
 
 _renderer = None
 
@@ -48,7 +49,7 @@ def default_renderer():
     """One renderer for the API, on the context current at first use (headless EGL when there is none)."""
     global _renderer
     if _renderer is None:
-        from .renderer import Renderer
+        from .rendering.renderer import Renderer
 
         _renderer = Renderer()
     return _renderer

@@ -11,7 +11,7 @@ import sys  # and nothing else here, not even `from __future__` (an import of it
 
 TYPE_CHECKING = False  # typing.TYPE_CHECKING without importing typing
 if TYPE_CHECKING:
-    from .declarations import Param
+    from .library.declarations import Param
 
 SUBCOMMANDS = ("render", "animate", "list", "bench", "new", "check")
 BENCHMARKS = ("scenes", "objects", "effects", "accuracy", "mesh", "zoom", "animation", "farm", "explorer", "idle",
@@ -89,12 +89,12 @@ def _mistyped_subcommand(word: str) -> str | None:
 
 
 def _user_errors() -> tuple[type[Exception], ...]:
-    from .context import ContextError
-    from .declarations import DeclarationError
-    from .files import OutputError
-    from .preprocessor import PreprocessError
-    from .scene import SceneError
-    from .shader_build import ShaderError
+    from .compose.shader_build import ShaderError
+    from .formats.files import OutputError
+    from .library.declarations import DeclarationError
+    from .library.preprocessor import PreprocessError
+    from .model.scene import SceneError
+    from .rendering.context import ContextError
 
     return SceneError, OutputError, ShaderError, ContextError, PreprocessError, DeclarationError
 
@@ -206,7 +206,7 @@ def _samples(text: str) -> int:
     """--aa N: a whole number in the range of [quality] aa."""
     import argparse
 
-    from .scene import RENDER_SETTINGS
+    from .model.sections import RENDER_SETTINGS
 
     aa = next(p for p in RENDER_SETTINGS if p.key == "aa")
     try:
@@ -222,7 +222,7 @@ def _render(argv: list[str]) -> int:
     import argparse
     from pathlib import Path
 
-    from .files import OutputError
+    from .formats.files import OutputError
 
     parser = argparse.ArgumentParser(prog="fractalview render", description="Render a scene to a PNG, an EXR or a TIFF.")
     parser.add_argument("scene", help="a .toml scene or a PNG, EXR or TIFF that fractalview wrote")
@@ -251,11 +251,10 @@ def _render(argv: list[str]) -> int:
     import os
 
     from . import load_scene
-    from .presets import with_preset, with_samples
-
-    from .files import check_output
+    from .formats.files import check_output
     from .messages import shown_source
-    from .render_output import plan
+    from .model.presets import with_preset, with_samples
+    from .outputs.render_output import plan
 
     scene = load_scene(args.scene)
     record = _recorded(args)
@@ -275,7 +274,7 @@ def _render(argv: list[str]) -> int:
         raise OutputError(f"--tile {args.tile}: a multiple of 4 (adaptive anti-aliasing's blocks)")
     check_output(output, args.overwrite)  # a missing or unwritable folder: said before the farm starts
     with _progress_bar(f"rendering {region[2]}x{region[3]}") as progress, contextlib.ExitStack() as stack:
-        from .big_render import render_streamed
+        from .outputs.big_render import render_streamed
 
         renderer, farmed = _renderer(args, stack)
         written = render_streamed(renderer, scene, width, height, output, target.bands(), args.tile, args.region,
@@ -289,7 +288,7 @@ def _recorded(args):
     """A picture given as the scene renders again as it was: its record (render_record.py) sets the size
     and the region that no flag gives (its bit depth and passes: render_output.plan), and is returned;
     a .toml, or a picture from before the record, has today's defaults."""
-    from .render_record import read
+    from .outputs.render_record import read
 
     record = read(args.scene)
     if args.size is None and record is not None:
@@ -307,7 +306,7 @@ def _embedded_code_argument(parser) -> None:
 
 
 def _allow_embedded_code(args) -> None:
-    from . import formula_embed
+    from .formulas import embed as formula_embed
 
     formula_embed.allow(args.allow_embedded_code)
 
@@ -405,7 +404,8 @@ def _animate(argv: list[str]) -> int:
     _allow_embedded_code(args)
     import os
 
-    from . import animate, load_scene
+    from . import load_scene
+    from .outputs import animate
 
     fps = animate.parse_fps(args.fps) if args.fps is not None else None
     frames = animate.parse_frames(args.frames) if args.frames is not None else (None, None)
@@ -430,7 +430,7 @@ def _animate(argv: list[str]) -> int:
         else:
             result = animate.run(job, progress)
     if blurs:
-        from .adaptive_aa import most_samples
+        from .rendering.adaptive_aa import most_samples
 
         what += f", shutter {shutter:g} over {most_samples(first.quality)} samples a frame"
     if job.video:
@@ -448,13 +448,13 @@ def _animate(argv: list[str]) -> int:
 
 
 def _new(argv: list[str]) -> int:
-    from . import formula_new
+    from .formulas import new as formula_new
 
     return formula_new.run(argv)
 
 
 def _check(argv: list[str]) -> int:
-    from . import formula_check
+    from .formulas import check as formula_check
 
     return formula_check.run(argv)
 
@@ -462,9 +462,8 @@ def _check(argv: list[str]) -> int:
 def _list(argv: list[str]) -> int:
     import argparse
 
-    from . import catalog
-
-    from .scene_objects import MATERIAL, TRANSFORM
+    from .library import catalog
+    from .model.scene_objects import MATERIAL, TRANSFORM
 
     parser = argparse.ArgumentParser(prog="fractalview list", description="List fractals, effects and the "
                                      "nodes of scenes of objects, with their parameters.")
@@ -487,7 +486,7 @@ def _list(argv: list[str]) -> int:
     print("\nLights ([[lights]] of a scene, up to 3: kind = NAME, its params, shadows = true|false):")
     for name, unit in catalog.lights().items():
         _print_unit(name, unit.help, unit.params)
-    from . import palettes
+    from .model import palettes
 
     print("\nPalettes ([colouring] palette = NAME, a file of palettes/; or inline stops, see the README):")
     for name in palettes.known():
@@ -511,7 +510,7 @@ def _bench(argv: list[str]) -> int:
     import argparse
     from pathlib import Path
 
-    from .scene import SceneError
+    from .model.scene import SceneError
 
     parser = argparse.ArgumentParser(prog="fractalview bench", description="Measure what quality costs.")
     parser.add_argument("which", choices=BENCHMARKS,
@@ -554,8 +553,8 @@ def _bench(argv: list[str]) -> int:
 
 
 def _run_benchmark(args) -> int:
-    from . import catalog
-    from .scene import SceneError
+    from .library import catalog
+    from .model.scene import SceneError
 
     if args.which == "explorer":
         from .bench import explorer

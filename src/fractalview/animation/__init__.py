@@ -1,5 +1,5 @@
-"""Scenes that move: keyframes, periodic tracks and camera paths. scene_at(scene, t) is the plain Scene at
-time t; the renderer never learns about time.
+"""Scenes that move: keyframes, periodic tracks and camera paths, as a scene file gives them.
+playback.scene_at(scene, t) is the plain Scene at time t; the renderer never learns about time.
 
 A scene file animates with an [animation] table and [[keys]] tables:
 
@@ -52,24 +52,14 @@ orientation interpolates the keys' view frames as quaternions (rotations.py), so
 a half orbit or over the top; target and up are given back from it, up as the keyed one carried by the
 view (an orbit about the world up keeps it). camera.fov is a track like any.
 
-Motion blur (shutter.py): the shutter is open for shutter / fps seconds centred on the frame's time, and
-a frame's quality.aa samples are spread over that interval, each drawn from the scene at its own time (sample
-0, which gives the depth and normals, at the frame's time itself). The blur costs nothing beyond the
-samples the antialiasing takes anyway, and with aa = 1 there is none. Before 0 and after the duration
-the keyed tracks hold, as scene_at does, so the first and last frames blur only on one side.
-
-The API: scene_at(scene, t); frame_times(scene), t = i / fps for the duration * fps frames;
-animation_of(scene) (or scene.animation): duration, fps, frame_count, shutter, keys, periodic ... or None
-for a still scene, for which scene_at gives the scene itself and frame_times [0.0];
-sample_times(animation, t, samples), each sample's time, and sample_scenes(scene, t, samples), sample k's
-scene, for Renderer.render(..., sample_scene=...); blurs(animation, samples), whether such a frame is blurred
-at all (an open shutter and more than one sample).
+This package is the animation's data: its model (model.py), its curves and rotations, its camera
+paths, its paths into a scene and the parsing of [animation] and [[keys]] (parse.py, which
+model/scene.py calls). It reads a scene's schema through model/sections.py and never imports the
+Scene's module; playing it, which builds scenes (scene_at, the shutter's samples, a recorded flight),
+is playback/. Motion blur and the API are described there.
 """
 
-from .evaluate import animation_of, frame_times, scene_at
 from .model import Animation, Key, Periodic
 from .parse import animation_from_data
-from .shutter import blurs, sample_scenes, sample_times
 
-__all__ = ["Animation", "Key", "Periodic", "animation_from_data", "animation_of", "blurs", "frame_times",
-           "sample_scenes", "sample_times", "scene_at"]
+__all__ = ["Animation", "Key", "Periodic", "animation_from_data"]

@@ -28,8 +28,8 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from ..camera_frame import FrameError, view_frame
-from ..scene import REACH
+from ..model.camera_frame import FrameError, view_frame
+from ..model.sections import REACH
 from .curves import Curve, held
 from .model import Animation
 from .rotations import RotationCurve, from_matrix, to_matrix

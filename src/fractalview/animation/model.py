@@ -10,7 +10,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Any, Mapping
 
-from ..tables import ReadOnly
+from ..model.tables import ReadOnly
 from .curves import Setting
 
 SETTINGS = ("interpolation", "ease")

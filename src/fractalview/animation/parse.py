@@ -10,16 +10,18 @@ key whose view has no direction.
 from __future__ import annotations
 
 from dataclasses import replace
-from typing import Any, Mapping
+from typing import TYPE_CHECKING, Any, Mapping
 
-from ..declarations import Param, ValueProblem
+from ..library.declarations import Param, ValueProblem
 from ..messages import shown_name, shown_value
-from ..scene import Scene
-from ..tables import SceneError, check, no_unknown, table
+from ..model.tables import SceneError, check, no_unknown, table
 from .camera import VIEW, CameraPath, FrameProblem
 from .curves import EASES, INTERPOLATIONS
 from .model import SETTINGS, Animation, Key, Periodic
 from .paths import PathProblem, Place, resolve
+
+if TYPE_CHECKING:  # model/scene.py calls animation_from_data: the Scene is a type here alone
+    from ..model.scene import Scene
 
 MAX_DURATION = 3600.0  # seconds: at 240 fps, under a million frames
 TIMING = (Param("duration", "float", None, 0.0, MAX_DURATION, help="Length, seconds"),

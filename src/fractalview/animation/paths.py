@@ -19,13 +19,16 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from .. import catalog
-from ..declarations import Param
+from ..library import catalog
+from ..library.declarations import Param
 from ..messages import shown_name
-from ..scene import CAMERA, SHADER_SECTIONS, Scene, object_entry, section_params
-from ..scene_objects import MATERIAL, TRANSFORM
+from ..model.scene_objects import MATERIAL, TRANSFORM
+from ..model.sections import CAMERA, OBJECT_TABLES, SHADER_SECTIONS, object_entry, section_params
+
+if TYPE_CHECKING:  # model/scene.py parses [animation] with this package: the Scene is a type here alone
+    from ..model.scene import Scene
 
 FORMS = ("params.KEY, camera.KEY, lighting.KEY, colouring.KEY, quality.KEY, effects.NAME.KEY, "
          "hybrid.slots[k].params.KEY, objects[i].params.KEY (.transform, .material, .deform[j], .domain[j], "
@@ -34,7 +37,6 @@ _SLOT = re.compile(r"hybrid\.slots\[(\d{1,3})\]\.params")
 _OBJECT = re.compile(r"objects\[(\d{1,4})\]")
 _MODIFIER = re.compile(r"(deform|domain)\[(\d{1,4})\]")
 _LIGHT = re.compile(r"lights\[(\d{1,3})\]")
-_OBJECT_TABLES = ("params", "transform", "material")
 
 
 class PathProblem(ValueError):
@@ -101,7 +103,7 @@ def _declared(scene: Scene, section: str, path: str) -> tuple[tuple[Param, ...],
 
 def _object_declared(scene: Scene, section: str) -> tuple[tuple[Param, ...], bool]:
     steps = section.split(".")
-    last = steps.pop() if steps[-1] in _OBJECT_TABLES or _MODIFIER.fullmatch(steps[-1]) else ""
+    last = steps.pop() if steps[-1] in OBJECT_TABLES or _MODIFIER.fullmatch(steps[-1]) else ""
     members, obj = scene.objects, None
     for step in steps:
         m = _OBJECT.fullmatch(step)
@@ -150,7 +152,7 @@ def _table(data: dict[str, Any], place: Place) -> dict[str, Any]:
         return data["lights"][int(light.group(1))]
     if section.startswith("objects["):
         steps = section.split(".")
-        last = steps.pop() if steps[-1] in _OBJECT_TABLES or _MODIFIER.fullmatch(steps[-1]) else ""
+        last = steps.pop() if steps[-1] in OBJECT_TABLES or _MODIFIER.fullmatch(steps[-1]) else ""
         node = object_entry(data, steps, section)
         modifier = _MODIFIER.fullmatch(last)
         if modifier:

@@ -13,12 +13,12 @@ import time
 from pathlib import Path
 from typing import Any
 
-from .. import catalog
-from ..paths import scenes_dir
-from ..presets import presets, with_preset
-from ..renderer import Renderer
-from ..scene import Scene, scene_from_dict
-from ..scene_io import load_scene
+from ..library import catalog
+from ..library.paths import scenes_dir
+from ..model.presets import presets, with_preset
+from ..model.scene import Scene, scene_from_dict
+from ..model.scene_io import load_scene
+from ..rendering.renderer import Renderer
 from . import knob_grid
 from .accuracy_plot import plot_across_scenes, plot_scene
 from .accuracy_report import report

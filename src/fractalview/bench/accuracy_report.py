@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ..presets import presets
+from ..model.presets import presets
 from .fronts import scene_front
 from .knob_grid import plain_label
 from .perceptual import FLIP_PERCENTILE

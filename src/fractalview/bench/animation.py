@@ -15,11 +15,11 @@ import tempfile
 import time
 from pathlib import Path
 
-from .. import animate
-from ..paths import scenes_dir
-from ..presets import presets
-from ..scene import SceneError
-from ..scene_io import load_scene
+from ..library.paths import scenes_dir
+from ..model.presets import presets
+from ..model.scene import SceneError
+from ..model.scene_io import load_scene
+from ..outputs import animate
 from . import motion_blur
 from .csv_table import write_csv
 from .timing import machine_description

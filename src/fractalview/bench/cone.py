@@ -14,13 +14,13 @@ from pathlib import Path
 import moderngl
 import numpy as np
 
-from .. import cone
-from ..image_io import save_png
-from ..paths import scenes_dir
-from ..presets import with_preset
-from ..renderer import DEFAULT_TILE, Renderer, _tiles
-from ..scene import Scene
-from ..scene_io import load_scene
+from ..library.paths import scenes_dir
+from ..model.presets import with_preset
+from ..model.scene import Scene
+from ..model.scene_io import load_scene
+from ..outputs.image_io import save_png
+from ..rendering import cone
+from ..rendering.renderer import DEFAULT_TILE, Renderer, _tiles
 from .accuracy import REFERENCE, with_quality
 from .csv_table import write_csv
 from .metrics import image_error

@@ -10,11 +10,11 @@ from pathlib import Path
 
 import numpy as np
 
-from ..image_io import save_png
-from ..paths import scenes_dir
-from ..renderer import Renderer
-from ..scene import Scene
-from ..scene_io import load_scene
+from ..library.paths import scenes_dir
+from ..model.scene import Scene
+from ..model.scene_io import load_scene
+from ..outputs.image_io import save_png
+from ..rendering.renderer import Renderer
 
 CORNER = (1.0 / 3.0, 0.2, 1.0)  # on the edge of the sponge's central tunnel, on its top face z = 1
 ZOOMS = (1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8)

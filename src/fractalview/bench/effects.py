@@ -5,12 +5,12 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .. import catalog
-from ..paths import scenes_dir
-from ..renderer import Renderer
-from ..scene import Scene
-from ..scene_io import load_scene
-from ..shader_build import fragment_source
+from ..compose.shader_build import fragment_source
+from ..library import catalog
+from ..library.paths import scenes_dir
+from ..model.scene import Scene
+from ..model.scene_io import load_scene
+from ..rendering.renderer import Renderer
 from .csv_table import write_csv
 from .timing import frame_seconds, machine_description
 

@@ -31,17 +31,18 @@ from typing import Callable, Sequence
 import moderngl
 import numpy as np
 
-from .. import catalog
-from ..paths import scenes_dir
-from ..renderer import Renderer
-from ..scene import Scene, SceneError
-from ..scene_io import load_scene
-from ..shader_build import structure_key
+from ..compose.shader_build import structure_key
 from ..explorer.camera_controller import CameraController, Movement
-from ..explorer.progressive import CONVERGED, MOVING as MOVING_STATE
+from ..explorer.progressive import CONVERGED
+from ..explorer.progressive import MOVING as MOVING_STATE
 from ..explorer.settings import from_environment
 from ..explorer.surface import closest_approach, distance_function
 from ..explorer.viewer import Stats, Viewer
+from ..library import catalog
+from ..library.paths import scenes_dir
+from ..model.scene import Scene, SceneError
+from ..model.scene_io import load_scene
+from ..rendering.renderer import Renderer
 from .csv_table import write_csv
 from .timing import machine_description
 
@@ -388,7 +389,7 @@ def scene_paths(names: Sequence[str] | None = None) -> list[Path]:
 def measure(width: int, height: int, runs: int = 1, names: Sequence[str] | None = None,
             **options) -> list[list[Phase]]:
     """Every scene's session, in rounds; each session opens the next scene in the list as its last phase."""
-    from ..context import headless_context
+    from ..rendering.context import headless_context
 
     ctx = headless_context()
     paths = scene_paths(names)
@@ -412,7 +413,8 @@ def measure(width: int, height: int, runs: int = 1, names: Sequence[str] | None 
 def run(out: Path, width: int = 1280, height: int = 720, runs: int = 1, scenes: Sequence[str] | None = None) -> int:
     """Replay the sessions, write explorer-bench.md, .csv and .png into `out`; 0 on success, 1 when a converged
     picture came out blank (a frame log of a black image would be fast too)."""
-    from .. import context, default_renderer
+    from .. import default_renderer
+    from ..rendering import context
 
     out = Path(out)
     with tempfile.TemporaryDirectory(prefix="fractalview-bench-explorer-mesa-") as cache:

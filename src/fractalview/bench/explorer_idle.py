@@ -22,7 +22,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from ..paths import scenes_dir
+from ..library.paths import scenes_dir
 from ..processes import stop
 
 WINDOW_S = 10.0  # the measure: CPU share averaged over 10 s

@@ -22,9 +22,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import animate
-from ..paths import scenes_dir
-from ..scene_io import load_scene
+from ..library.paths import scenes_dir
+from ..model.scene_io import load_scene
+from ..outputs import animate
 from . import farm_model
 from .csv_table import write_csv
 from .timing import machine_description
@@ -187,7 +187,7 @@ def measure_4k(work: Path) -> dict:
     alone (what a farm task does per frame), frame 0's PNG as animate writes it (encoded with the scene embedded, then the
     atomic write), and those frames' H.264 encoding as animate._write_video does it."""
     from .. import render
-    from ..image_io import png_bytes, save_png, to_8bit
+    from ..outputs.image_io import png_bytes, save_png, to_8bit
 
     scene, path = _scene()
     job = animate.plan(scene, f"{work / 'four-k'}/", FOUR_K, frames=(0, FRAMES_4K), source=str(path))

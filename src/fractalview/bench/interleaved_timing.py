@@ -14,8 +14,8 @@ from __future__ import annotations
 import statistics
 import time
 
-from ..renderer import Renderer
-from ..scene import Scene
+from ..model.scene import Scene
+from ..rendering.renderer import Renderer
 
 
 def interleaved_seconds(renderer: Renderer, scenes: list[Scene], width: int, height: int, runs: int) -> list[float]:

@@ -22,10 +22,10 @@ import tempfile
 import time
 from pathlib import Path
 
-from ..paths import scenes_dir, shaders_dir
-from ..renderer import Renderer
-from ..scene import Scene, scene_from_dict
-from ..scene_io import load_scene
+from ..library.paths import scenes_dir, shaders_dir
+from ..model.scene import Scene, scene_from_dict
+from ..model.scene_io import load_scene
+from ..rendering.renderer import Renderer
 from .timing import draw_frame, frame_seconds, machine_description
 
 LIGHT = {"kind": "point", "position": [1.6, 1.2, 1.4], "colour": [1.0, 0.6, 0.3], "strength": 4.0}

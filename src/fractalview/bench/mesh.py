@@ -16,12 +16,12 @@ from pathlib import Path
 import moderngl
 import numpy as np
 
-from ..camera_frame import view_frame
-from ..image_io import save_png
-from ..paths import scenes_dir
-from ..renderer import Renderer
-from ..scene_io import load_scene
-from ..shader_build import fragment_source
+from ..compose.shader_build import fragment_source
+from ..library.paths import scenes_dir
+from ..model.camera_frame import view_frame
+from ..model.scene_io import load_scene
+from ..outputs.image_io import save_png
+from ..rendering.renderer import Renderer
 from .effects import bare
 from .timing import frame_seconds, machine_description
 

@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from ..frame import Frame
+from ..rendering.frame import Frame
 from .edges import edge_error
 from .perceptual import flip_map, flip_summary
 

@@ -15,9 +15,9 @@ import tempfile
 import time
 from pathlib import Path
 
-from .. import animate
-from ..paths import scenes_dir
-from ..scene_io import load_scene
+from ..library.paths import scenes_dir
+from ..model.scene_io import load_scene
+from ..outputs import animate
 from .csv_table import write_csv
 
 SCENE = "anim_menger_orbit"

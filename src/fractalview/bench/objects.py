@@ -10,11 +10,11 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from .. import object_edits
-from ..paths import scenes_dir
-from ..renderer import Renderer
-from ..scene import scene_from_dict
-from ..scene_io import load_scene
+from ..library.paths import scenes_dir
+from ..model import object_edits
+from ..model.scene import scene_from_dict
+from ..model.scene_io import load_scene
+from ..rendering.renderer import Renderer
 from .timing import frame_seconds, machine_description
 
 COST_FRAME = (256, 256)

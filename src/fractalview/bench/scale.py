@@ -20,7 +20,7 @@ import time
 from pathlib import Path
 
 from .. import default_renderer
-from ..paths import scenes_dir
+from ..library.paths import scenes_dir
 from .timing import machine_description
 
 SIZES = ((1280, 720), (1920, 1080), (3840, 2160), (7680, 4320), (16384, 9216))

@@ -14,12 +14,12 @@ import statistics
 import time
 from pathlib import Path
 
-from .. import hybrid_build
-from ..paths import scenes_dir
-from ..preprocessor import PreprocessError
-from ..renderer import Renderer
-from ..shader_build import ShaderError
-from ..scene_io import load_scene
+from ..compose import hybrid_build
+from ..compose.shader_build import ShaderError
+from ..library.paths import scenes_dir
+from ..library.preprocessor import PreprocessError
+from ..model.scene_io import load_scene
+from ..rendering.renderer import Renderer
 from .timing import draw_frame, frame_seconds, machine_description
 
 

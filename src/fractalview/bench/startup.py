@@ -19,7 +19,7 @@ import time
 from pathlib import Path
 
 from .. import default_renderer
-from ..paths import default_scene
+from ..library.paths import default_scene
 from .timing import machine_description
 
 SIZES = ((1280, 720), (64, 36))
@@ -34,7 +34,7 @@ from fractalview import load_scene, save_png
 import fractalview.cli
 t_imports = time.perf_counter()
 scene = load_scene(sys.argv[1])
-from fractalview.renderer import Renderer
+from fractalview.rendering.renderer import Renderer
 renderer = Renderer(); renderer.ctx.finish()
 t_context = time.perf_counter()
 renderer.program(scene); renderer.ctx.finish()
@@ -60,8 +60,8 @@ def _whole(scene: Path, size: tuple[int, int], out: Path) -> float:
 
 
 def _draw(scene_path: Path, size: tuple[int, int], runs: int) -> float:
-    from ..renderer import DEFAULT_TILE, Renderer, _jitter, _tiles
-    from ..scene_io import load_scene
+    from ..model.scene_io import load_scene
+    from ..rendering.renderer import DEFAULT_TILE, Renderer, _jitter, _tiles
 
     scene = load_scene(scene_path)
     renderer = Renderer()

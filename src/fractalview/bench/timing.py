@@ -7,8 +7,8 @@ import platform
 import statistics
 import time
 
-from ..renderer import DEFAULT_TILE, Renderer, _tiles
-from ..scene import Scene
+from ..model.scene import Scene
+from ..rendering.renderer import DEFAULT_TILE, Renderer, _tiles
 
 
 def draw_frame(renderer: Renderer, scene: Scene, width: int, height: int, tile: int = DEFAULT_TILE,

@@ -29,15 +29,15 @@ from __future__ import annotations
 def explore(scene_path: str | None, **overrides) -> int:
     """Open the explorer; `overrides` (screenshots, window, budget_s, samples: from the command line)
     take the place of the environment's settings."""
-    from ..paths import default_scene
-    from ..scene_io import load_scene
-    from . import settings
-
     import dataclasses
+
+    from ..library.paths import default_scene
+    from ..model.scene_io import load_scene
+    from . import settings
 
     config = dataclasses.replace(settings.from_environment(),
                                  **{k: v for k, v in overrides.items() if v is not None})
-    from ..formula_embed import EmbeddedCodeError
+    from ..formulas.embed import EmbeddedCodeError
 
     try:
         scene, ask = load_scene(scene_path or default_scene()), None  # a broken scene ends here: one line

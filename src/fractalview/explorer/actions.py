@@ -12,17 +12,18 @@ from pathlib import Path
 import glfw
 import numpy as np
 
-from .. import formula_embed, light_edits, object_edits
-from ..files import OutputError
-from ..scene import Scene, SceneError, scene_from_dict
-from ..scene_io import load_scene, save_scene
+from ..formats.files import OutputError
+from ..formulas import embed as formula_embed
+from ..model import light_edits, object_edits
+from ..model.scene import Scene, SceneError, scene_from_dict
+from ..model.scene_io import load_scene, save_scene
 from . import file_render, flight_history, hot_reload, key_bindings, screenshots
 from .camera_controller import FLY, ORBIT
 from .confirm import unsaved_changes
 from .edits import set_value
 from .fractal_switch import switched
-from .timeline import animated
 from .input import FrameInput
+from .timeline import animated
 
 
 class Actions:
@@ -339,8 +340,7 @@ class Actions:
         scene, problem = hot_reload.reload(paths, self.scene)
         self.reload_problem = problem
         if not problem:
-            self.scene = scene
-            self.programs.invalidate()
+            self.scene = scene  # hot_reload bumped the library's generation: programs compose anew
             self.message = f"reloaded {', '.join(p.name for p in paths)}"
 
 

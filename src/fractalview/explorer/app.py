@@ -21,27 +21,35 @@ import moderngl  # noqa: E402
 from imgui_bundle import imgui  # noqa: E402
 from imgui_bundle.python_backends.glfw_backend import GlfwRenderer  # noqa: E402
 
-from ..context import ContextError  # noqa: E402
-from ..renderer import Renderer  # noqa: E402
-from ..scene import Scene  # noqa: E402
-from . import back_out_prompt, confirm_dialog, help_overlay, hot_reload, screenshots, wake  # noqa: E402
+from ..model.scene import Scene  # noqa: E402
+from ..rendering.context import ContextError  # noqa: E402
+from ..rendering.renderer import Renderer  # noqa: E402
+from . import (  # noqa: E402  # noqa: E402
+    back_out_prompt,
+    confirm_dialog,
+    gamepad,  # noqa: E402
+    help_overlay,
+    hot_reload,
+    popups,
+    screenshots,
+    status_bar,
+    wake,
+)
 from .actions import Actions, save_path  # noqa: E402
 from .bookmarks import Bookmarks  # noqa: E402
 from .camera_controller import CameraController  # noqa: E402
 from .confirm import Confirmations  # noqa: E402
 from .file_render import FileRender  # noqa: E402
 from .flight_history import FlightHistory  # noqa: E402
-from . import gamepad  # noqa: E402
 from .input import Input, with_pad  # noqa: E402
-from . import popups, status_bar  # noqa: E402
 from .layout import arrange, viewport  # noqa: E402
 from .panel import Panel  # noqa: E402
 from .recent_files import RecentFiles  # noqa: E402
 from .settings import Settings  # noqa: E402
 from .surface import closest_approach, distance_function  # noqa: E402
 from .timeline import Timeline  # noqa: E402
-from .viewer import Stats, Viewer  # noqa: E402
 from .undo import UndoStack  # noqa: E402
+from .viewer import Stats, Viewer  # noqa: E402
 
 
 class App(Actions):

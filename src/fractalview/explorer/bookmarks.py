@@ -16,10 +16,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Mapping
 
-from .. import toml_text
+from ..formats import toml_text
+from ..formats.files import write_atomically
 from ..messages import shown_name
-from ..files import write_atomically
-from ..scene import CAMERA, SceneError, checked_camera
+from ..model.scene import SceneError, checked_camera
+from ..model.sections import CAMERA
 
 CAMERA_KEYS = tuple(p.key for p in CAMERA.params)
 LARGEST_FILE = 1 << 20  # bytes; a thousand views take about 200 kB

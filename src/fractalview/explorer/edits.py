@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from ..scene import Scene, scene_from_dict
+from ..model.scene import Scene, scene_from_dict
 
 
 def set_value(scene: Scene, where: tuple[str, ...], key: str, value: Any) -> Scene:

@@ -18,7 +18,7 @@ from __future__ import annotations
 import statistics
 from dataclasses import dataclass, field
 
-from ..scene import Scene
+from ..model.scene import Scene
 from .progressive import Region, plan_tiles
 
 WITH = ""  # the variant name of the scene as it is

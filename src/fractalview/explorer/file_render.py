@@ -19,9 +19,9 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+from ..model.scene import Scene
+from ..model.scene_io import save_scene
 from ..processes import stop
-from ..scene import Scene
-from ..scene_io import save_scene
 
 FORMATS = {"png": (".png", 8), "png16": (".png", 16), "exr": (".exr", None), "tiff": (".tif", 8)}  # as the panel offers them
 _PERCENT = re.compile(rb"(\d{1,3})%\|")  # tqdm's bar, which the command prints on its stderr

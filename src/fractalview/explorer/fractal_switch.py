@@ -6,9 +6,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..paths import formula_roots, scenes_dir
-from ..scene import Scene, scene_from_dict
-from ..scene_io import load_scene
+from ..library.paths import formula_roots, scenes_dir
+from ..model.scene import Scene, scene_from_dict
+from ..model.scene_io import load_scene
 
 
 def own_scene(fractal: str, folder: Path | None = None) -> Path | None:

@@ -23,8 +23,8 @@ import time
 import moderngl
 import numpy as np
 
-from ..renderer import Renderer
-from ..scene import Scene
+from ..model.scene import Scene
+from ..rendering.renderer import Renderer
 from .progressive import Job
 
 _VERTEX = """#version 330 core

@@ -11,15 +11,15 @@ recompiles; a compile error then comes back from Programs with its file and line
 from __future__ import annotations
 
 import os
-
 import time
 from pathlib import Path
 from typing import Any
 
-from .. import catalog
-from ..declarations import DeclarationError, parse_unit
-from ..paths import formula_roots, shaders_dir
-from ..scene import SHADER_SECTIONS, Scene, SceneError, scene_from_dict, section_params
+from ..library import catalog
+from ..library.declarations import DeclarationError, parse_unit
+from ..library.paths import formula_roots, shaders_dir
+from ..model.scene import Scene, SceneError, scene_from_dict
+from ..model.sections import SHADER_SECTIONS, section_params
 
 KINDS = {"fractals": "fractal", "effects": "effect"}
 USER_KINDS = {"fractals": "fractal", "shapes": "shape"}

@@ -7,9 +7,8 @@ still counts as held for that frame, so quick taps are never lost.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 import time
+from dataclasses import dataclass, field
 
 import glfw
 from imgui_bundle import imgui

@@ -12,10 +12,10 @@ import math
 
 from imgui_bundle import imgui
 
-from .. import lens
-from ..scene import CAMERA
-from .widgets import fit_label, tooltip, track_coloured
+from ..model.sections import CAMERA
+from ..rendering import lens
 from .style import DIM
+from .widgets import fit_label, tooltip, track_coloured
 
 KEYS = ("aperture", "focus_distance")  # drawn here, not by the panel's generic parameter widgets
 

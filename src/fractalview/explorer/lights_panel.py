@@ -2,19 +2,18 @@
 parameters (position or direction, colour, strength) and whether it casts shadows, a button to remove it,
 and a list to add one (at most scene_lights.MAX_LIGHTS). Everything is read from the declarations; what
 the user asks for goes back as intents: ("light", VERB, ...) with VERB a function of
-fractalview.light_edits, and ("set", ("lights[i]",), KEY, VALUE) for a value.
+fractalview.model.light_edits, and ("set", ("lights[i]",), KEY, VALUE) for a value.
 """
 
 from __future__ import annotations
 
 from imgui_bundle import imgui
 
-from .. import catalog
-from ..light_build import SHADOW_STAGE
-from ..scene_lights import MAX_LIGHTS, SHADOWS
+from ..compose.light_build import SHADOW_STAGE
+from ..library import catalog
+from ..model.scene_lights import MAX_LIGHTS, SHADOWS
 from .style import DIM
 from .widgets import beside, button_width
-
 
 
 def draw(panel, app, intents: list[tuple]) -> None:

@@ -2,7 +2,7 @@
 parameters, transform, operator and k, material, deformations and domain operations, and buttons to
 hide, duplicate, move and remove it; at the end, a list to add a shape or a fractal. Everything is read
 from the declarations; what the user asks for goes back as intents:
-("object", VERB, PATH, ...) with VERB a function of fractalview.object_edits, and ("set", (TABLE,), KEY,
+("object", VERB, PATH, ...) with VERB a function of fractalview.model.object_edits, and ("set", (TABLE,), KEY,
 VALUE) with TABLE an object path such as "objects[1].params".
 """
 
@@ -10,11 +10,10 @@ from __future__ import annotations
 
 from imgui_bundle import imgui
 
-from .. import catalog
-from ..scene_objects import MATERIAL, TRANSFORM
+from ..library import catalog
+from ..model.scene_objects import MATERIAL, TRANSFORM
 from .style import DIM
 from .widgets import beside, button_width
-
 
 
 def draw(panel, app, intents: list[tuple]) -> None:

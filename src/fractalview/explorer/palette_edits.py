@@ -6,8 +6,8 @@ from __future__ import annotations
 
 from typing import Any, Mapping
 
-from .. import oklab, palettes
-from ..palettes import MAX_STOPS, Stops
+from ..model import oklab, palettes
+from ..model.palettes import MAX_STOPS, Stops
 
 
 def label(value: str | Stops) -> str:

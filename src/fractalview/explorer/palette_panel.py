@@ -11,8 +11,8 @@ from __future__ import annotations
 
 from imgui_bundle import imgui
 
-from .. import palettes
-from ..palettes import MAX_STOPS
+from ..model import palettes
+from ..model.palettes import MAX_STOPS
 from . import palette_edits
 from .style import DIM
 

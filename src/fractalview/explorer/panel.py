@@ -15,16 +15,16 @@ from dataclasses import dataclass
 
 from imgui_bundle import imgui
 
-from .. import catalog, hybrid_build
-from ..declarations import Param
-from ..scene import CAMERA, HYBRID, SHADER_SECTIONS, section_params
-from . import lights_panel, objects_panel, timeline_panel
+from ..compose import hybrid_build
+from ..library import catalog
+from ..library.declarations import Param
+from ..model.scene import HYBRID
+from ..model.sections import CAMERA, SHADER_SECTIONS, section_params
+from . import dock, key_bindings, lens_panel, lights_panel, objects_panel, palette_panel, render_panel, timeline_panel
 from .camera_controller import FLY, ORBIT
-from .widgets import Widgets, beside, box_width, button_width, fit_label, track_coloured
-from . import dock
-from . import key_bindings, lens_panel, palette_panel, render_panel
 from .scene_browser import SceneBrowser
 from .style import DIM, GREEN, RED
+from .widgets import Widgets, beside, box_width, button_width, fit_label, track_coloured
 
 SCALES = (1, 2, 3, 4)
 OPEN = int(imgui.TreeNodeFlags_.default_open)

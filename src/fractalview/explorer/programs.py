@@ -2,39 +2,38 @@
 one kept drawing when a new one fails to compile (e.g. a shader file saved with a typo).
 
 The explorer asks the renderer once per structure (shader_build.structure_key: fractal, hybrid formula,
-effects, compile-time options) and per generation of the shader files (hot reload bumps it). A source
-that fails is remembered, not retried every frame.
+effects, compile-time options) and per generation of the shader library (catalog.generation: a hot
+reload bumps it). A source that fails is remembered, not retried every frame.
 """
 
 from __future__ import annotations
 
-from .. import cone
-from ..preprocessor import PreprocessError
-from ..renderer import Renderer
-from ..scene import Scene
-from ..shader_build import ShaderError, forget_composed, structure_key
+from ..compose.shader_build import ShaderError, structure_key
+from ..library import catalog
+from ..library.preprocessor import PreprocessError
+from ..model.scene import Scene
+from ..rendering import cone
+from ..rendering.renderer import Renderer
 
 
 class Programs:
     def __init__(self, renderer: Renderer):
         self.renderer = renderer
-        self.generation = 0
         self.error = ""  # the latest compile problem, shaders/FILE:LINE first; empty when all is well
         self._known: dict[tuple, object] = {}  # key -> (program, vao) or an error string
         self._last_good = None
         self._last_key = None
 
-    def invalidate(self) -> None:
-        """Shader files changed: compose and compile again at the next lookup."""
-        self.generation += 1
-        self._known.clear()
-        forget_composed()
+    @property
+    def generation(self) -> int:
+        return catalog.generation()
 
     def get(self, scene: Scene):
         """(program, vao) for the scene, or the last good pair (None before any) if it does not compile."""
         key = self._key(scene)
         found = self._known.get(key)
         if found is None:
+            self._known = {k: v for k, v in self._known.items() if k[0] == key[0]}  # a reload's: stale
             try:
                 found = self.renderer.program(scene, passes=cone.passes(scene))
             except (ShaderError, PreprocessError, FileNotFoundError) as exc:

@@ -20,8 +20,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from ..lens import sample as lens_sample  # and its lens sequence (depth of field)
-from ..renderer import _jitter as jitter  # the renderer's own sub-pixel sequence: screenshots match renders
+from ..rendering.lens import sample as lens_sample  # and its lens sequence (depth of field)
+from ..rendering.renderer import _jitter as jitter  # the renderer's own sub-pixel sequence: screenshots match renders
 
 MOVING, REFINING, ANTIALIASING, CONVERGED = "moving", "refining", "anti-aliasing", "converged"
 

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import tomli_w
 
-from ..files import write_atomically
+from ..formats.files import write_atomically
 
 LIMIT = 10
 LARGEST_FILE = 64 << 10  # bytes; ten paths take well under 10 kB

@@ -8,11 +8,11 @@ from dataclasses import dataclass, field
 
 from imgui_bundle import imgui
 
-from .. import passes
-from ..presets import presets
+from ..model.presets import presets
+from ..outputs import passes
 from .file_render import FORMATS, Order
-from .widgets import flow_checkboxes
 from .style import DIM, GREEN
+from .widgets import flow_checkboxes
 
 LABELS = {"png": "PNG", "png16": "PNG 16-bit", "exr": "EXR", "tiff": "TIFF"}
 

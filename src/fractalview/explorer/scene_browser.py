@@ -153,7 +153,7 @@ def _fitted(text: str, width: float) -> str:
 
 
 def _folder_of(source: str | None) -> str:
-    from ..paths import scenes_dir
+    from ..library.paths import scenes_dir
 
     folder = Path(source).expanduser().parent if source else scenes_dir()
     return str(folder if folder.is_dir() else scenes_dir()) + "/"

@@ -8,7 +8,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..paths import scenes_dir
+from ..library.paths import scenes_dir
 
 ABOUT_BYTES = 4096  # an opening comment is a few lines; the rest of the file is not read
 

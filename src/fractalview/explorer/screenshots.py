@@ -16,9 +16,9 @@ from typing import Callable
 
 import numpy as np
 
-from ..files import OutputError
-from ..image_io import save_png
-from ..scene import Scene
+from ..formats.files import OutputError
+from ..model.scene import Scene
+from ..outputs.image_io import save_png
 from .progressive import jitter, lens_sample, plan_tiles
 
 TILE = 256

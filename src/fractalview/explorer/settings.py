@@ -20,7 +20,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..messages import shown_value
-from ..scene import SceneError
+from ..model.scene import SceneError
 
 
 @dataclass(frozen=True)

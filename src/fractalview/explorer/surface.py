@@ -10,8 +10,8 @@ from typing import Callable
 
 import numpy as np
 
+from ..model.scene import Scene
 from ..reference import scene_reference
-from ..scene import Scene
 
 FLOAT_CLOSEST, DOUBLE_CLOSEST = 1e-5, 1e-11  # nearest approach the shader's precision still draws well
 
@@ -41,7 +41,7 @@ def distance_function(scene: Scene, probe: Probe | None = None,
 
 
 def _probed(scene: Scene, probe: Probe, probe_bound) -> Callable[[np.ndarray], float]:
-    from ..shader_build import ShaderError
+    from ..compose.shader_build import ShaderError
 
     try:
         bound = float(probe_bound(scene)) if probe_bound is not None else -1.0

@@ -29,13 +29,13 @@ from __future__ import annotations
 import math
 from typing import Any, Callable
 
-from ..animation import scene_at
 from ..animation.camera import VIEW
-from ..animation.flight import Sample, with_flight
 from ..animation.parse import MAX_DURATION
 from ..animation.paths import PathProblem, read, resolve, write
-from ..animation.shutter import offset
-from ..scene import Scene, SceneError, scene_from_dict
+from ..model.scene import Scene, SceneError, scene_from_dict
+from ..playback import scene_at
+from ..playback.flight import Sample, with_flight
+from ..playback.shutter import offset
 
 KEY_EPS = 1e-3  # seconds: a key this close to the current time is "the key at the current time"
 NEW_DURATION = 10.0  # seconds: the animation a still scene gets when it is first keyed

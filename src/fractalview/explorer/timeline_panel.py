@@ -9,8 +9,8 @@ from __future__ import annotations
 
 from imgui_bundle import imgui
 
-from .timeline import NEW_DURATION
 from .style import DIM, RED
+from .timeline import NEW_DURATION
 from .widgets import beside, box_width, button_width, fit_label
 
 ORANGE = imgui.ImVec4(0.95, 0.6, 0.25, 1.0)

@@ -18,11 +18,12 @@ from typing import Callable
 
 import moderngl
 
-from ..presets import presets, with_preset
-from ..renderer import Renderer
-from ..scene import Scene, SceneError
-from .. import catalog, cone
-from ..shader_build import ShaderError, structural_defines, structure_key
+from ..compose.shader_build import ShaderError, structural_defines, structure_key
+from ..library import catalog
+from ..model.presets import presets, with_preset
+from ..model.scene import Scene, SceneError
+from ..rendering import cone
+from ..rendering.renderer import Renderer
 from .effect_costs import EffectCosts
 from .gl_view import GLView
 from .programs import Programs

@@ -17,7 +17,7 @@ from typing import Any, Iterator, Mapping
 
 from imgui_bundle import imgui
 
-from ..declarations import Param
+from ..library.declarations import Param
 
 FORMAT = "%.4g"
 # a value's frame, as keyframe editors colour theirs: a key here, driven by a track, edited and not keyed

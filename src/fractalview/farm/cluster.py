@@ -22,7 +22,7 @@ import threading
 import warnings
 from typing import Callable, Iterator
 
-from ..files import OutputError
+from ..formats.files import OutputError
 from ..messages import shown_value
 
 MAX_WORKERS = 256

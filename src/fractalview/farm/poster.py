@@ -13,8 +13,8 @@ from typing import Callable
 
 import numpy as np
 
-from ..frame import Frame
-from ..scene import Scene
+from ..model.scene import Scene
+from ..rendering.frame import Frame
 from .cluster import FarmError, task_resources, window
 from .stream import Failed, in_order
 from .tasks import render_pixels, shader_key
@@ -36,8 +36,8 @@ class FarmRenderer:
                region: tuple[int, int, int, int] | None = None, **outputs) -> Frame:
         """Region (x, y, w, h; y from the top) of the width x height image; its colour as 8-bit pixels.
         progress(done, total) counts as a render in tiles of `tile` would, for big_render's bar."""
-        from ..formula_embed import carried
-        from ..scene_io import scene_to_toml
+        from ..formulas.embed import carried
+        from ..model.scene_io import scene_to_toml
 
         x0, y0, w, h = region if region is not None else (0, 0, width, height)
         parts = [(x0 + x, y0 + y, pw, ph) for x, y, pw, ph in regions(w, h, self.tile)]

@@ -40,17 +40,17 @@ def render_pixels(scene_toml: str, width: int, height: int, region: tuple[int, i
 
 
 def shader_key(scene) -> str:
-    from ..shader_build import fragment_source
+    from ..compose.shader_build import fragment_source
 
     return fragment_source(scene).key
 
 
 def _render(scene_toml: str, width: int, height: int, region, sample_tomls, expected_key, formulas) -> np.ndarray:
-    from ..context import new_headless_context
-    from ..formula_embed import use_sent
-    from ..image_io import to_8bit
-    from ..renderer import Renderer
-    from ..scene_io import scene_from_toml
+    from ..formulas.embed import use_sent
+    from ..model.scene_io import scene_from_toml
+    from ..outputs.image_io import to_8bit
+    from ..rendering.context import new_headless_context
+    from ..rendering.renderer import Renderer
 
     global _renderer
     if _renderer is None:

@@ -35,7 +35,7 @@ class SceneReference:
         self.first = reference(scene.fractal)
         self.slots = None
         if scene.hybrid:
-            from ..hybrid_build import chain
+            from ..compose.hybrid_build import chain
 
             self.slots = [(reference(formula), dict(params), slot) for formula, params, slot in chain(scene)]
 
@@ -53,7 +53,7 @@ class SceneReference:
         z, dr = c.copy(), np.ones(len(c))
         r = np.linalg.norm(z, axis=1)
         before, steps = r.copy(), np.zeros(len(c))
-        from ..hybrid_build import schedule
+        from ..compose.hybrid_build import schedule
 
         count = int(min(h["iterations"], self.scene.quality["iterations"]))
         for k in schedule([slot for _, _, slot in self.slots], count):

@@ -11,7 +11,6 @@ from typing import Any, Mapping
 
 import numpy as np
 
-
 # Agreement of the float32 shader with this reference: limited by the forward differences. r = |z_n| is
 # 16 to 256 at escape, where a float32 ulp is 1e-6 to 1.5e-5, and the difference r(p + h e) - r(p) is
 # only |grad r| h = r log r h / (2 DE), a 1e-4 part of r at a DE of 1: float32 then gets 3 digits of it.

@@ -11,7 +11,6 @@ from typing import Any, Mapping
 
 import numpy as np
 
-
 # Agreement of the float32 shader with this reference: a closed-form circle distance, limited by float32
 # at the size of the scene (points up to 3.2 from the origin, circles of radius up to 1.74, where an ulp
 # is 2.4e-7). Measured at 4000 uniform outside points of the scene: median relative error 1.6e-7, 90th

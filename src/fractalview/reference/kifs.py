@@ -12,7 +12,6 @@ import numpy as np
 
 from .transforms import rotation_xyz
 
-
 FOLDS = ("tetrahedral", "octahedral", "icosahedral")
 
 # Agreement of the float32 shader with this reference: folds, a rotation and a ball are well conditioned.

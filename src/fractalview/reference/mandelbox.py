@@ -6,7 +6,6 @@ from typing import Any, Mapping
 
 import numpy as np
 
-
 # Agreement of the float32 shader with this reference, at points outside the set: folds and a linear
 # map are well conditioned and the DE is a ratio of quantities that grow together, so the shader
 # agrees to float32 rounding (measured on 3 x 4000 points of the scene: median relative error 1e-7,

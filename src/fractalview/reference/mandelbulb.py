@@ -7,7 +7,6 @@ from typing import Any, Mapping
 
 import numpy as np
 
-
 # Agreement of the float32 shader with this reference, at points outside the set. The orbit is chaotic
 # near the surface, but with the angles from atan() (llvmpipe's acos() is 1e-4 off, see the GLSL) float32
 # follows it: on 3 x 4000 uniform outside points of the scene, median relative error 1.5e-6, 90th

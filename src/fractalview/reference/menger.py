@@ -8,7 +8,6 @@ import numpy as np
 
 from .transforms import rotation_xyz
 
-
 # Agreement of the float32 shader with this reference: folds and a box are well conditioned, so the
 # shader agrees to float32 rounding (measured: worst relative error 5e-3 at a DE of 1e-5, worst
 # absolute error 2e-7).

@@ -10,7 +10,7 @@ from types import ModuleType
 
 import numpy as np
 
-from .. import catalog
+from ..library import catalog
 from .transforms import rotation_xyz
 
 PACKAGES = {"fractal": "", "shape": "shapes", "operator": "operators", "deform": "deform", "domain": "domain"}

@@ -7,7 +7,6 @@ from typing import Any, Mapping
 
 import numpy as np
 
-
 # Agreement of the float32 shader with this reference, at points outside the set: 12 iterations of a
 # quadratic map, but points outside escape within a few, so the shader agrees to float32 rounding
 # (measured on 3 x 4000 points of the scene: median relative error 9e-8, 90th percentile 2.5e-7,

@@ -13,7 +13,6 @@ from typing import Any, Mapping
 
 import numpy as np
 
-
 # Agreement of the float32 shader with this reference: folds and a polyhedron distance are well
 # conditioned. Measured at 4000 uniform outside points of the scene (8 iterations): median relative
 # error 4e-8, 90th percentile 1.3e-7, worst 1.5e-5; worst absolute error 3e-7. With 2300 of them

@@ -14,7 +14,6 @@ import numpy as np
 
 from .transforms import rotation_xyz
 
-
 # Agreement of the float32 shader with this reference: moves, folds, two rotations and a capsule are well
 # conditioned. Measured at 4000 uniform outside points of the scene: median relative error 6e-8, 90th
 # percentile 2.5e-7, worst 6e-6; worst absolute error 1.7e-6, at a DE of 4.8 (float32 rounding of a
