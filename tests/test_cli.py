@@ -140,7 +140,7 @@ def test_bench_says_where_it_wrote(tmp_path, monkeypatch, capsys, installed):
 
 
 def test_the_readme_lists_every_benchmark():
-    from fractalview.cli import BENCHMARKS
+    from fractalview.commands.bench import BENCHMARKS
 
     readme = (ROOT / "README.md").read_text()
     synopsis = next(line for line in readme.splitlines() if line.startswith("    fractalview bench "))
