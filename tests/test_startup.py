@@ -37,3 +37,14 @@ def test_render_uses_mesa_shader_cache(tmp_path):
     run_render(tmp_path, env)
     cached = [p for p in cache.rglob("*") if p.is_file()] + [p for p in (tmp_path / "xdg").rglob("*") if p.is_file()]
     assert cached, "Mesa wrote nothing to its shader cache: every run would compile its shaders again"
+
+
+def test_list_imports_no_numpy():
+    # `fractalview list` answers in a moment, and a Ctrl-C during numpy's import turns into an ImportError
+    # that no handler can tell from a broken install (test_input_limits.py: Ctrl-C at any moment)
+    code = ("import io, contextlib, sys, fractalview.cli\n"
+            "with contextlib.redirect_stdout(io.StringIO()):\n"
+            "    rc = fractalview.cli.main(['list'])\n"
+            "print(rc, 'numpy' in sys.modules)\n")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert done.stdout.split() == ["0", "False"], done.stderr

@@ -91,7 +91,7 @@ def _user_errors() -> tuple[type[Exception], ...]:
     from .formats.files import OutputError
     from .library.declarations import DeclarationError
     from .library.preprocessor import PreprocessError
-    from .model.scene import SceneError
+    from .model.tables import SceneError  # not model.scene, which imports numpy: `list` needs none
     from .rendering.context import ContextError
 
     return SceneError, OutputError, ShaderError, ContextError, PreprocessError, DeclarationError

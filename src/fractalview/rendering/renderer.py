@@ -40,7 +40,7 @@ class Renderer:
         scenes benchmark's baseline, an earlier version of the shaders)."""
         self.ctx = ctx or get_context()
         self.library = library
-        self._programs: dict[tuple[int, str], tuple[moderngl.Program, moderngl.VertexArray]] = {}  # by generation
+        self._programs: dict[str, tuple[moderngl.Program, moderngl.VertexArray]] = {}
         self._targets: dict[tuple, moderngl.Framebuffer] = {}
         self._masks: dict[tuple[int, int], moderngl.Texture] = {}  # adaptive anti-aliasing's, by tile size
         self.compilations = 0  # programs compiled so far: a slider drag must not add to this
@@ -53,16 +53,14 @@ class Renderer:
         """The scene's program for `entry`; `passes`, the #defines of the renderer's passes it reads
         (shader_build.fragment_source): draw() asks for cone.DEFINE where it draws the cone pre-pass."""
         source = fragment_source(scene, entry, self.library, passes)
-        key = (catalog.generation(), source.key)
-        cached = self._programs.get(key)
+        cached = self._programs.get(source.key)  # by content: a reload that changed no file compiles nothing
         if cached is None:
-            self._programs = {k: v for k, v in self._programs.items() if k[0] == key[0]}  # a reload's: stale
             try:
                 program = self.ctx.program(vertex_shader=vertex_source(), fragment_shader=source.text)
             except moderngl.Error as exc:
                 raise ShaderError(explain_compile_error(str(exc), source)) from None
             cached = (program, self.ctx.vertex_array(program, []))
-            self._programs[key] = cached
+            self._programs[source.key] = cached
             self.compilations += 1
         return cached
 
