@@ -4,8 +4,11 @@ and check for GL errors around each test."""
 from __future__ import annotations
 
 import contextlib
+import dataclasses
+import io
 import os
 import re
+import shutil
 import tempfile
 from pathlib import Path
 
@@ -22,6 +25,14 @@ ROOT = Path(__file__).resolve().parent.parent
 # (a test that wants user formulas gives its own folder: tests/test_user_formulas.py).
 os.environ["XDG_DATA_HOME"] = tempfile.mkdtemp(prefix="fractalview-tests-data-")
 os.environ["XDG_CACHE_HOME"] = tempfile.mkdtemp(prefix="fractalview-tests-cache-")  # formulas from pictures
+# Mesa's on-disk shader cache would live under that empty XDG_CACHE_HOME: kept under the build tree
+# instead, so that a program compiled once (llvmpipe's JIT) is read back by every later process and run
+# (tests/test_startup.py measures a cold start with a folder of its own).
+os.environ["MESA_SHADER_CACHE_DIR"] = str(ROOT / "build" / "mesa-shader-cache")
+os.environ.pop("MESA_SHADER_CACHE_DISABLE", None)
+# Each CLI and explorer process the tests start imports fractalview: compiled once into __pycache__,
+# not again by each process (some environments set this to keep checkouts clean).
+os.environ.pop("PYTHONDONTWRITEBYTECODE", None)
 os.environ.pop("FRACTALVIEW_PATH", None)
 
 
@@ -106,3 +117,80 @@ def imgui_frames():
         yield frame
     finally:
         imgui.destroy_context(context)
+
+
+# --- the real explorer under Xvfb (e2e_x11.py): one X server and one snapshot of the checkout a run ----------
+
+@pytest.fixture(scope="session")
+def x():
+    from e2e_x11 import XServer
+
+    server = XServer()
+    yield server
+    server.stop()
+
+
+@pytest.fixture(scope="session")
+def snapshot(tmp_path_factory):
+    """The explorer runs from a copy of the checkout taken when the run starts, so that edits other
+    people save into shaders/ meanwhile cannot reach it in the middle of a test (it would hot-reload)."""
+    return copy_of_the_checkout(tmp_path_factory.mktemp("snapshot"))
+
+
+@pytest.fixture
+def explorers(x, tmp_path, snapshot):
+    """start(scene, name, env, **options): an Explorer on the shared X server, killed after the test."""
+    from e2e_x11 import Explorer
+
+    started = []
+
+    def start(scene=ROOT / "scenes" / "mandelbulb.toml", name="run", env=None, **kw):
+        env = {"PYTHONPATH": str(snapshot / "src"), **(env or {})}
+        explorer = Explorer(x, tmp_path / f"{name}{len(started)}", scene, env=env, **kw)
+        started.append(explorer)
+        return explorer
+
+    yield start
+    for explorer in started:
+        explorer.kill()
+
+
+def copy_of_the_checkout(tmp_path):
+    """src/, shaders/, scenes/, palettes/ and the gallery's pictures (the scene browser's thumbnails) in a
+    scratch folder: a test may break a shader there, not here."""
+    root = tmp_path / "checkout"
+    for folder in ("src", "shaders", "scenes", "palettes", "docs/gallery"):
+        shutil.copytree(ROOT / folder, root / folder, ignore=shutil.ignore_patterns("__pycache__"))
+    return root
+
+
+# --- the command line, in this process -------------------------------------------------------------
+
+@dataclasses.dataclass
+class Ran:
+    """What a command gave, as subprocess.run(..., capture_output=True, text=True) has it."""
+    returncode: int
+    stdout: str
+    stderr: str
+
+
+def cli(*args, cwd=None) -> Ran:
+    """`fractalview ARGS` through cli.main in this process: the same parsing, messages and exit status
+    as the console script, without a new interpreter, its imports and its GL context for each call
+    (its renderer is this session's, so a program compiled once serves every call). The real entry point
+    keeps tests of its own (tests/test_cli.py, test_input_limits.py: signals, pipes, start-up)."""
+    from fractalview.cli import main
+
+    out, err = io.StringIO(), io.StringIO()
+    before = os.getcwd()
+    try:
+        if cwd is not None:
+            os.chdir(cwd)
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+            try:
+                status = main([str(a) for a in args])
+            except SystemExit as exc:  # argparse's usage errors
+                status = exc.code if isinstance(exc.code, int) else 2
+    finally:
+        os.chdir(before)
+    return Ran(status, out.getvalue(), err.getvalue())

@@ -18,7 +18,7 @@ import fractalview
 from fractalview.outputs import animate
 from fractalview.formats import files
 from fractalview.formats.files import OutputError
-from conftest import ROOT
+from conftest import ROOT, cli
 
 av = pytest.importorskip("av")
 
@@ -48,9 +48,8 @@ lighting.ambient = 0.45
 FRAMES = 6  # duration x fps
 
 
-def run(*args, **kwargs):
-    return subprocess.run([sys.executable, "-m", "fractalview", *map(str, args)], capture_output=True, text=True,
-                          timeout=120, **kwargs)
+def run(*args):
+    return cli(*args)  # in this process: conftest.cli (start() is the real entry point, to be killed)
 
 
 def start(*args):

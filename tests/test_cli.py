@@ -10,17 +10,22 @@ import pytest
 from PIL import Image
 
 from fractalview.library import catalog
-from conftest import ROOT
+from conftest import ROOT, cli
 
 
 def run(*args, cwd=None):
+    return cli(*args, cwd=cwd)  # in this process: conftest.cli
+
+
+def run_process(*args, cwd=None):
+    """The real entry point, `python -m fractalview` (a few tests keep it)."""
     return subprocess.run([sys.executable, "-m", "fractalview", *map(str, args)], capture_output=True,
                           text=True, cwd=cwd, timeout=120)
 
 
 def test_render_writes_a_png_that_reproduces_itself(tmp_path):
     first, again = tmp_path / "m.png", tmp_path / "again.png"
-    result = run("render", ROOT / "scenes/menger.toml", "-o", first, "--size", "32x18")
+    result = run_process("render", ROOT / "scenes/menger.toml", "-o", first, "--size", "32x18")  # the real entry
     assert result.returncode == 0, result.stderr
     assert f"wrote {first}" in result.stdout
     assert Image.open(first).size == (32, 18)

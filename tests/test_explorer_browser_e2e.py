@@ -10,12 +10,10 @@ import tomllib
 from PIL import Image
 
 import fractalview
-import test_explorer_e2e as e2e
 from conftest import ROOT
 from test_explorer_scenes import fake_zenity
 from test_explorer_e2e import centre, type_into
 
-x, snapshot, explorers = e2e.x, e2e.snapshot, e2e.explorers  # its fixtures: one X server, a snapshot of the checkout
 
 
 def shipped(name: str) -> dict:

@@ -4,7 +4,6 @@ window's pixels, its exit status and its widget map."""
 
 from __future__ import annotations
 
-import shutil
 
 import numpy as np
 import pytest
@@ -12,39 +11,10 @@ import pytest
 import fractalview
 from fractalview.playback import scene_at
 from fractalview.reference import reference
-from conftest import ROOT
-from e2e_x11 import Explorer, XServer, image, surface_share, wait_for
+from conftest import ROOT, copy_of_the_checkout
+from e2e_x11 import image, surface_share, wait_for
 
 MANDELBULB = ROOT / "scenes" / "mandelbulb.toml"
-
-
-@pytest.fixture(scope="module")
-def x():
-    server = XServer()
-    yield server
-    server.stop()
-
-
-@pytest.fixture(scope="module")
-def snapshot(tmp_path_factory):
-    """The explorer runs from a copy of the checkout taken when the module starts, so that edits other
-    people save into shaders/ meanwhile cannot reach it in the middle of a test (it would hot-reload)."""
-    return copy_of_the_checkout(tmp_path_factory.mktemp("snapshot"))
-
-
-@pytest.fixture
-def explorers(x, tmp_path, snapshot):
-    started = []
-
-    def start(scene=MANDELBULB, name="run", env=None, **kw):
-        env = {"PYTHONPATH": str(snapshot / "src"), **(env or {})}
-        explorer = Explorer(x, tmp_path / f"{name}{len(started)}", scene, env=env, **kw)
-        started.append(explorer)
-        return explorer
-
-    yield start
-    for explorer in started:
-        explorer.kill()
 
 
 def distance(scene) -> float:
@@ -201,15 +171,6 @@ def test_look_orbit_resize_and_reopen_a_screenshot(explorers):
     assert diff.mean() < 0.5 and np.mean(diff > 8) < 0.002
     assert_shows_its_scene(second)
     assert again.close() == 0, again.text_output()
-
-
-def copy_of_the_checkout(tmp_path):
-    """src/, shaders/, scenes/, palettes/ and the gallery's pictures (the scene browser's thumbnails) in a
-    scratch folder: a test may break a shader there, not here."""
-    root = tmp_path / "checkout"
-    for folder in ("src", "shaders", "scenes", "palettes", "docs/gallery"):
-        shutil.copytree(ROOT / folder, root / folder, ignore=shutil.ignore_patterns("__pycache__"))
-    return root
 
 
 def test_shader_errors_and_bad_scenes_leave_the_view_working(explorers, tmp_path):

@@ -11,7 +11,6 @@ from fractalview.formulas.new import create
 from fractalview.outputs.image_io import save_png
 from test_explorer_e2e import centre
 
-x, snapshot, explorers = e2e.x, e2e.snapshot, e2e.explorers  # its fixtures: one X server, a snapshot of the checkout
 
 
 def test_a_picture_with_code_of_its_own_is_asked_about_then_opened(explorers, renderer, tmp_path, monkeypatch):

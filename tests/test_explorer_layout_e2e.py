@@ -7,10 +7,8 @@ from __future__ import annotations
 import numpy as np
 
 from e2e_x11 import image
-import test_explorer_e2e as e2e
 from test_explorer_e2e import centre
 
-x, snapshot, explorers = e2e.x, e2e.snapshot, e2e.explorers  # its fixtures: one X server, a snapshot of the checkout
 
 SLOW = 120  # seconds: a loaded 2-core machine may draw a frame a second
 

@@ -10,10 +10,8 @@ import fractalview
 from fractalview.explorer.camera_controller import CameraController
 from fractalview.explorer.lens_panel import focus_here
 from fractalview.reference import reference
-import test_explorer_e2e as e2e
 from test_explorer_e2e import MANDELBULB, assert_shows_its_scene, centre
 
-x, snapshot, explorers = e2e.x, e2e.snapshot, e2e.explorers  # its fixtures: one X server, a snapshot of the checkout
 
 
 def test_the_focus_is_picked_and_a_palette_edited_and_undone_from_the_panel(explorers):

@@ -12,7 +12,6 @@ import test_explorer_e2e as e2e
 from fractalview.model.presets import with_preset
 from test_explorer_e2e import centre
 
-x, snapshot, explorers = e2e.x, e2e.snapshot, e2e.explorers  # its fixtures: one X server, a snapshot of the checkout
 
 
 def test_the_panel_renders_an_exr_with_a_depth_pass_at_the_chosen_preset(explorers):

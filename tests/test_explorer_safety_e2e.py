@@ -11,10 +11,8 @@ from pathlib import Path
 
 from PIL import Image
 
-import test_explorer_e2e as e2e
 from test_explorer_e2e import centre, distance_of, type_into
 
-x, snapshot, explorers = e2e.x, e2e.snapshot, e2e.explorers  # its fixtures: one X server, a snapshot of the checkout
 
 
 def keep_grab(app, name: str) -> None:

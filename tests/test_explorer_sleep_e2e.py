@@ -9,10 +9,8 @@ from __future__ import annotations
 
 import time
 
-import test_explorer_e2e as e2e
 from e2e_x11 import wait_for
 
-x, snapshot, explorers = e2e.x, e2e.snapshot, e2e.explorers  # its fixtures: one X server, a snapshot of the checkout
 
 QUIET_S = 2.0
 

@@ -6,14 +6,13 @@ record their blur so that a resumed run never keeps a frame of another shutter."
 from __future__ import annotations
 
 import dataclasses
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 from PIL import Image
 
 import fractalview
+from conftest import cli
 from fractalview.outputs import animate
 from fractalview.playback import sample_scenes, sample_times, scene_at
 from fractalview.rendering.renderer import _jitter, _read
@@ -60,8 +59,7 @@ def moving(shutter: float = 1.0, **animation):
 
 
 def run(*args):
-    return subprocess.run([sys.executable, "-m", "fractalview", *map(str, args)], capture_output=True, text=True,
-                          timeout=120)
+    return cli(*args)  # in this process: conftest.cli
 
 
 # --- the sample times ------------------------------------------------------------------------------

@@ -25,7 +25,7 @@ from fractalview.rendering.frame import Frame
 from fractalview.outputs.image_io import save_png
 from fractalview.model.scene import SceneError, scene_from_dict
 from fractalview.model.scene_io import EXR_SCENE_KEY, PNG_SCENE_KEY, load_scene, scene_to_toml
-from conftest import ROOT, scene_of
+from conftest import ROOT, cli, scene_of
 
 OpenEXR = pytest.importorskip("OpenEXR")
 W, H = 24, 14
@@ -33,9 +33,8 @@ ALL_PASSES = ("depth", "normal", "ao", "steps", "object_id")
 CHANNELS = {"R", "G", "B", "depth.Z", "normal.X", "normal.Y", "normal.Z", "ao.Y", "steps.Y", "object_id.Y"}
 
 
-def run(*args, **kwargs):
-    return subprocess.run([sys.executable, "-m", "fractalview", *map(str, args)], capture_output=True, text=True,
-                          timeout=120, **kwargs)
+def run(*args):
+    return cli(*args)  # in this process: conftest.cli
 
 
 def one_line_error(result, *expected: str) -> None:
