@@ -282,10 +282,14 @@ def test_importing_fractalview_and_its_cli_is_cheap():
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert result.stdout.strip() == "[]", result.stdout + result.stderr
     assert fractalview.__all__ == ["Frame", "Scene", "SceneError", "load_scene", "save_scene", "save_png",
-                                   "save_exr", "render", "default_renderer"]
-    from fractalview import Frame, SceneError as Error, load_scene as load
+                                   "save_exr", "render", "default_renderer", "scene_at", "frame_times",
+                                   "sample_scenes", "object_edits"]
+    from fractalview import Frame, SceneError as Error, load_scene as load, object_edits, scene_at
+    from fractalview.model import object_edits as its_module
+    from fractalview.playback import scene_at as its_function
 
     assert Error is SceneError and load is load_scene and fractalview.Frame is Frame
+    assert object_edits is its_module and scene_at is its_function
     assert set(fractalview.__all__) <= set(dir(fractalview))
     with pytest.raises(AttributeError, match="no attribute 'nope'"):
         fractalview.nope

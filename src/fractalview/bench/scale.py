@@ -101,7 +101,7 @@ def _write(out: Path, rows, load_before, load_after, formats=()) -> None:
 `fractalview bench scale`: one `fractalview render` of scenes/{SCENE}.toml at the {QUALITY} preset per size, each
 in a process of its own, timed from outside (start to exit, so the interpreter, the context and the PNG's
 compression count) and measured by its own peak resident memory (ru_maxrss). The PNG is streamed band by
-band (src/fractalview/big_render.py), so memory should not grow with the image; time should grow with its
+band (src/fractalview/outputs/big_render.py), so memory should not grow with the image; time should grow with its
 pixels.
 
 Machine: {machine_description(default_renderer())}; load average {' '.join(f'{v:.2f}' for v in load_before)} at the start,
