@@ -107,3 +107,16 @@ def test_include_as_leaves_other_names_alone():
     files = {"ops/union.glsl": "vec2 union_op(float a, float b) { return vec2(min(a, b), b < a); } // reunion_x"}
     out = compose('#version 330 core\n#include "ops/union.glsl" as o4op\n', "<root>", loader(files)).source
     assert "vec2 o4op_op(float a, float b)" in out and "reunion_x" in out
+
+
+def test_a_template_spliced_as_a_prefix_reads_the_defines_under_that_prefix():
+    """core/tree_node.glsl's way: the rename reaches the template's directives too, so one template
+    spliced as o1 and as o2 tests #ifdef o1_GROUP and #ifdef o2_GROUP, each its own node's define, and a
+    #define inside it is one per prefix."""
+    files = {"node.glsl": "#ifdef node_GROUP\nfloat node_d() { return node_MEMBERS(); }\n#else\n"
+                          "float node_d() { return node_f_de(); }\n#endif\n#define node_STEPS (node_BEFORE * 2.0)\n"}
+    root = ('#version 330 core\n#define o1_GROUP\n#define o1_MEMBERS o2_d\n#include "node.glsl" as o2\n'
+            '#include "node.glsl" as o1\n')
+    lines = [line for line in compose(root, "<root>", loader(files)).source.splitlines() if not line.startswith("#line")]
+    assert "float o2_d() { return o2_f_de(); }" in lines and "float o1_d() { return o1_MEMBERS(); }" in lines
+    assert "#define o2_STEPS (o2_BEFORE * 2.0)" in lines and "#define o1_STEPS (o1_BEFORE * 2.0)" in lines

@@ -52,10 +52,16 @@ def test_every_effect_is_wired_into_its_stage_hooks():
     for name, unit in catalog.effects().items():
         stages = effect_stages(unit)
         assert stages, f"{name} declares no stage: nothing would ever call it"
-        text = fragment_source(bare().with_effect(name, True)).text
+        source = fragment_source(bare().with_effect(name, True))
+        text = source.text
         for stage in stages:
-            hook = re.search(rf"^#define STAGE_{stage.upper()}\(.*$", text, re.M)
-            assert hook and f"{name}_{stage}(" in hook.group(0), f"{name} is never called at {stage}"
+            assert re.search(rf"^#define STAGE_{stage.upper()}_EFFECT_0 {name}_{stage}$", text, re.M), \
+                f"{name} is never called at {stage}"
+            if f"shaders/core/stages/{stage}.glsl" not in source.composed.files:
+                continue  # a stage of what the scene does not have (light_visibility without lights)
+            assert re.search(rf"^#define STAGE_{stage.upper()}\(.*\) stage_{stage}\(|"
+                             rf"^#define STAGE_{stage.upper()}\(.*\) STAGE_{stage.upper()}_EFFECT_0\(", text, re.M), \
+                f"the {stage} hook does not call its effects"
 
 
 def test_only_the_scenes_fractal_is_compiled():

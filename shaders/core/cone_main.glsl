@@ -16,6 +16,9 @@
 // widened by the full ray's hit epsilon, lies within delta + (a + delta) * slope of that point, so the
 // step delta = (D - a * slope) / (1 + slope) keeps it inside the ball. So every point of every ray of the
 // block short of the axial distance written is free of the surface by at least the hit epsilon there.
+// (Alone, with no scene file before it, it compiles on core/distance.glsl's default scene.)
+#include "core/prelude.glsl"
+#include "core/library.glsl"
 #include "core/cone.glsl"
 layout(location = 0) out vec4 out_cone; // x: start distance along the axis (SAFE_HUGE: the block misses), y: DE evaluations
 

@@ -1,5 +1,11 @@
-// The scene's distance, as every core routine sees it. scene_de() and scene_bound() come from the
-// fractal glue the shader builder writes; this file only counts the evaluations (an AOV for the benchmarks).
+// The scene's distance, as every core routine sees it. scene_de(p, orbit), scene_bound() and
+// SCENE_STEP_FACTOR come from the scene's file, spliced before the library (core/fractal.glsl for one
+// fractal, core/hybrid.glsl for a chain of formulas, core/tree_root.glsl for a tree of objects), which
+// defines SCENE_GIVEN; without one, core/default_scene.glsl's sphere, so that core/main.glsl compiles alone.
+// This file only counts the evaluations (an AOV for the benchmarks).
+#ifndef SCENE_GIVEN
+#include "core/default_scene.glsl"
+#endif
 int g_de_evals = 0;
 
 real de_with_orbit(vec3r p, out Orbit orbit) {

@@ -18,12 +18,15 @@
 // hands it over as u_hybrid_schedule: measured, this draws the two-slot scene in 128 ms at 640x360
 // where working the turns out per iteration in GLSL took 157 ms.
 //
-// The shader builder (src/fractalview/hybrid_build.py) includes slot k's formula as
-// `fractals/NAME.glsl as hk` and its range as `core/hybrid_slot.glsl as hk_slot`, then defines the hooks
-// this file calls, before including it:
+// The shader builder (src/fractalview/compose/hybrid_build.py) includes slot k's formula as
+// `fractals/NAME.glsl as hk` (a slot's range is no part of the program: core/hybrid_slot.glsl declares its
+// keys, and the schedule above is worked out from them), then defines the hooks this file calls, before
+// including it:
 //   HYBRID_SLOTS                  the number of slots (at most 6)
 //   HYBRID_SLOT_k(z, dr)          slot k's step: hk_map(z, dr)
 //   HYBRID_SLOT_k_STEP_FACTOR     its formula's declared step factor: hk_step_factor
+// A slot the builder does not define takes no iteration and no part in the step factor.
+#define SCENE_GIVEN // scene_de, scene_bound and SCENE_STEP_FACTOR are this file's (core/distance.glsl)
 uniform int u_hybrid_schedule[64]; // the slot of each iteration (engine uniform: see above)
 uniform int hybrid_iterations;       // @param min=1 max=64 default=12 "Iterations of the chained orbit"
 uniform float hybrid_bailout;        // @param min=2 max=1000 default=8 "Escape radius of the chained orbit"

@@ -1,5 +1,5 @@
 // One slot of a hybrid chain: which iterations of the chained orbit its formula takes, the keys of a
-// [[hybrid.slots]] table. Declared here, once; src/fractalview/hybrid_build.py reads the declarations and
+// [[hybrid.slots]] table. Declared here, once; src/fractalview/compose/hybrid_build.py reads the declarations and
 // works out from them which slot takes each iteration, for every pixel at once (u_hybrid_schedule in
 // core/hybrid.glsl), so no program includes this file. (No section header: a slot is not a table of its
 // own in a scene.)

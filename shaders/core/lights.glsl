@@ -6,6 +6,7 @@
 //                          scene's shadow effect), so without a shadow effect no light casts shadows
 // Each light is Blinn-Phong, as the sun is, on the surface's albedo and specular; a light only sees what
 // faces it, so shadow rays go only there. Their DE evaluations count as shadows (core/main.glsl).
+#include "core/stages/light_visibility.glsl"
 
 vec3 light_share(vec3 radiance, vec3 l, vec3 n, vec3 view, vec3 albedo, float specular_strength) {
     vec2 lit = blinn_phong(n, l, view);

@@ -1,6 +1,16 @@
-// Per-pixel entry point. It names no effect: each stage is a hook, STAGE_<STAGE>(...), that the shader
-// builder writes from the effects the scene asks for (the identity when none has that stage), so an
-// effect the scene does not ask for is not in the program at all. See shaders/CONTRACT.md, "Effects".
+// Per-pixel entry point. It names no effect: each stage is a hook, STAGE_<STAGE>(...), declared with its
+// default in core/stages/<stage>.glsl, which combines the scene's effects of that stage as the shader
+// builder names them (the default when none has that stage), so an effect the scene does not ask for is
+// not in the program at all. See shaders/CONTRACT.md, "An effect file". Alone, with no scene file before
+// it, this file is the plain renderer of core/distance.glsl's default scene.
+#include "core/prelude.glsl"
+#include "core/library.glsl"
+#include "core/stages/surface_colour.glsl"
+#include "core/stages/visibility.glsl"
+#include "core/stages/occlusion.glsl"
+#include "core/stages/after_shade.glsl"
+#include "core/stages/after_hit.glsl"
+#include "core/stages/after_frame.glsl"
 layout(location = 0) out vec4 out_colour; // sRGB colour
 layout(location = 1) out vec4 out_aux;    // ray length (-1 on a miss), steps, DE evaluations, iterations
 layout(location = 2) out vec4 out_normal; // surface normal (0 on a miss)

@@ -12,9 +12,9 @@ struct Hit {
     Orbit orbit;   // the orbit at the hit, for colouring
 };
 
-// The march_step stage is called in march(), before the effects' files are included (after the library,
-// so that they may use all of it): the builder writes their prototypes here (see shaders/CONTRACT.md).
-STAGE_MARCH_STEP_PROTOTYPES
+// The march_step stage's hook, called in march(): declared here, after the struct its effects take (their
+// files come after the library, so that they may use all of it: the stage file declares their functions).
+#include "core/stages/march_step.glsl"
 
 // The part of the ray worth marching: inside the bounding sphere (unless disabled, or the scene is
 // unbounded: scene_bound() < 0, as for an infinite repetition) and max_distance.

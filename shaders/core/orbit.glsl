@@ -6,9 +6,9 @@ struct Orbit {
     float trap;      // smallest orbit-trap distance seen (SAFE_HUGE unless an orbit_step effect keeps it)
 };
 
-// The orbit_step stage is called below, but the effects' files are included after the library (so that
-// they may use all of it): the builder writes their prototypes here (see shaders/CONTRACT.md).
-STAGE_ORBIT_STEP_PROTOTYPES
+// The orbit_step stage's hook, called below: declared here, after the struct its effects take (their files
+// come after the library, so that they may use all of it: the stage file declares their functions).
+#include "core/stages/orbit_step.glsl"
 
 int g_fractal_iterations = 0; // every iteration of every DE evaluation of this pixel (an AOV)
 

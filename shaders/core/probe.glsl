@@ -1,5 +1,8 @@
 // Entry point of the DE probe pass: the scene's DE at points read from a float texture, one per fragment.
 // Tests compare it with the float64 reference DEs; the explorer could use it for the DE at the camera.
+// Alone, with no scene file before it, it compiles on core/distance.glsl's default scene.
+#include "core/prelude.glsl"
+#include "core/library.glsl"
 uniform sampler2D u_probe_points;    // rgb = a point in scene space (float32 part)
 uniform sampler2D u_probe_points_lo; // rgb = what float32 lost of it (used under double precision)
 layout(location = 0) out vec4 out_probe; // x = DE, y = iterations run, z = orbit radius, w = scene_bound()

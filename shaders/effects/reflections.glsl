@@ -13,8 +13,9 @@
 uniform float reflections_strength; // @param min=0 max=1 default=1 "The share of each surface's reflectivity mirrored (1: as the materials say)"
 uniform float reflections_f0;       // @param min=0 max=1 default=0.25 "Reflectance head-on as a share of the grazing one (Schlick's F0; 1: a plain mirror, no Fresnel)"
 
-// A surface_colour effect's function may come later in the program than this file, and so do the lights.
-STAGE_SURFACE_COLOUR_PROTOTYPES
+// The surface colour stage's hook (its effect's file may come later than this one), and the lights'
+// shading, which comes after the effects.
+#include "core/stages/surface_colour.glsl"
 #ifdef LIGHTS
 vec3 lights_shade(Hit h, vec3 n, vec3 view, vec3 albedo, float specular_strength);
 #endif

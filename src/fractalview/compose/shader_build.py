@@ -2,7 +2,8 @@
 
 Compile-time structure (which effects, which normal estimator) goes into #defines and #includes, so a
 new combination is a new program; slider values are uniforms and never change the source. Programs are
-keyed by a hash of the composed source.
+keyed by a hash of the composed source. What is written here is #version, #extension, #define and
+#include lines alone: every line of GLSL code comes from a file of shaders/.
 """
 
 from __future__ import annotations
@@ -20,11 +21,8 @@ from . import hybrid_build, light_build, tree_build
 
 GLSL_VERSION = "#version 330 core"
 
-# Glue between the fractal's file and the core: the core only knows scene_de/scene_bound.
-_GLUE = """\
-real scene_de(vec3r p, inout Orbit orbit) {{ return {name}_de(p, orbit); }}
-float scene_bound() {{ return {name}_bound(); }}
-const float SCENE_STEP_FACTOR = {name}_step_factor;"""
+# One fractal as the scene the core knows (scene_de, scene_bound), spliced under the fractal's name.
+FRACTAL_SCENE = "core/fractal.glsl"
 
 
 class ShaderError(Exception):
@@ -59,36 +57,22 @@ def structural_defines(scene) -> dict[str, None]:
     return defines
 
 
-@dataclass(frozen=True)
-class Stage:
-    """A join in the core that effects hook into. An effect declaring it (`// @effect stage=NAME`)
-    provides `<returns> <effect>_<NAME>(<params>)`; the core calls the hook STAGE_<NAME>(...).
-
-    combine: "product" multiplies the effects' values (1.0 without any); "replace" gives the one effect's
-    value instead of the hook's first argument (two are refused); "chain" passes the hook's first argument
-    through each effect in file-name order; "each" is a statement calling every effect in file-name order."""
-
-    returns: str
-    params: str  # the effect function's parameters, as GLSL declares them
-    combine: str
-
-    @property
-    def arguments(self) -> list[str]:
-        return [param.split()[-1] for param in self.params.split(",")]
-
-
-# The stages of shaders/CONTRACT.md ("Effects"). Python knows the stages; it names no effect.
+# The stages of shaders/CONTRACT.md ("An effect file"). Each is declared in shaders/core/stages/NAME.glsl:
+# its hook STAGE_<NAME>(...), the signature of its effects' functions, how it combines them and its default.
+# The builder only names the scene's effects of each stage; the number is how many the stage's file takes
+# (surface_colour: one, in place of the colour). Python knows the stages; it names no effect.
 STAGES = {
-    "surface_colour": Stage("vec3", "Hit h, vec3 n", "replace"),
-    "visibility": Stage("float", "vec3r p, vec3 n, vec3 l, real t", "product"),
-    "light_visibility": Stage("float", "vec3r p, vec3 n, vec3 l, real t, real reach", "product"),
-    "occlusion": Stage("float", "Hit h, vec3 n", "product"),
-    "after_shade": Stage("vec3", "vec3 colour, Hit h, vec3 n, vec3 rd", "chain"),
-    "after_hit": Stage("vec3", "vec3 colour, Hit h", "chain"),
-    "after_frame": Stage("vec3", "vec3 colour, Hit h", "chain"),
-    "march_step": Stage("void", "inout Hit h, real t, real d, real eps", "each"),
-    "orbit_step": Stage("void", "inout Orbit orbit, vec3 z", "each"),
+    "surface_colour": 1,
+    "visibility": 4,
+    "light_visibility": 4,
+    "occlusion": 4,
+    "after_shade": 4,
+    "after_hit": 4,
+    "after_frame": 4,
+    "march_step": 4,
+    "orbit_step": 4,
 }
+STAGE_FOLDER = "core/stages"
 
 
 def effect_stages(unit: Unit) -> list[str]:
@@ -100,34 +84,20 @@ def effect_stages(unit: Unit) -> list[str]:
     return stages
 
 
-def stage_defines(effects: dict[str, Unit]) -> dict[str, str | None]:
-    """For each stage, the hook STAGE_<STAGE>(...) calling those of `effects` (the scene's, name -> unit)
-    that declare it, in file-name order and combined by the stage's rule, and STAGE_<STAGE>_PROTOTYPES,
-    their declarations, for a core file that calls the hook before the effects' files are included."""
-    defines: dict[str, str | None] = {}
-    for stage, spec in STAGES.items():
+def stage_defines(effects: dict[str, Unit]) -> dict[str, str]:
+    """For each stage, the names of those of `effects` (the scene's, name -> unit) that declare it, in
+    file-name order: `STAGE_<STAGE>_EFFECT_k` is the k-th one's function, NAME_<stage>. core/stages/<stage>.glsl
+    declares and combines them into the hook STAGE_<STAGE>(...)."""
+    defines: dict[str, str] = {}
+    for stage, most in STAGES.items():
         names = [name for name in sorted(effects) if stage in effect_stages(effects[name])]
-        args = spec.arguments
-        calls = [f"{name}_{stage}({', '.join(args)})" for name in names]
-        hook_args = args
-        if spec.combine == "product":
-            body = f"({' * '.join(['1.0'] + calls)})" if calls else "1.0"
-        elif spec.combine == "replace":
-            if len(names) > 1:
+        if len(names) > most:
+            if most == 1:
                 raise ShaderError(f"effects {' and '.join(names)} both provide {stage}: "
                                   "each must exclude the others (`// @effect excludes=...`)")
-            hook_args = ["value"] + args
-            body = calls[0] if calls else "(value)"
-        elif spec.combine == "chain":
-            body = args[0]
-            for name in names:
-                body = f"{name}_{stage}({', '.join([body] + args[1:])})"
-            body = body if names else f"({body})"
-        else:  # each
-            body = f"{{ {' '.join(call + ';' for call in calls)} }}" if calls else None
-        defines[f"STAGE_{stage.upper()}({', '.join(hook_args)})"] = body
-        prototypes = " ".join(f"{spec.returns} {name}_{stage}({spec.params});" for name in names)
-        defines[f"STAGE_{stage.upper()}_PROTOTYPES"] = prototypes or None
+            raise ShaderError(f"effects {', '.join(names)} all provide {stage}: "
+                              f"shaders/{STAGE_FOLDER}/{stage}.glsl combines at most {most}")
+        defines.update({f"STAGE_{stage.upper()}_EFFECT_{k}": f"{name}_{stage}" for k, name in enumerate(names)})
     return defines
 
 
@@ -166,11 +136,11 @@ def _composed(generation: int, fractal: str | None, chain: tuple[str, ...] | Non
         lines.append("#extension GL_ARB_gpu_shader_fp64 : require")
     lines.append('#include "core/prelude.glsl"')
     if fractal is None:  # a scene of objects (all of them hidden, maybe: then it is empty)
-        lines += ['#include "core/scene_tree.glsl"'] + tree_build.includes(tree) + [tree_build.glue(tree)]
+        lines += tree_build.source_lines(tree)
     elif chain:  # a hybrid: each slot's formula under its own prefix, chained by core/hybrid.glsl
         lines += hybrid_build.source_lines(chain)
     else:
-        lines += [f'#include "fractals/{fractal}.glsl"', _GLUE.format(name=fractal)]
+        lines += [f'#include "fractals/{fractal}.glsl"', f'#include "{FRACTAL_SCENE}" as {fractal}']
     lines.append('#include "core/library.glsl"')
     lines += [f'#include "effects/{name}.glsl"' for name in effects]
     lines += light_build.includes(lights)  # after the effects: a light's shadow is an effect's stage

@@ -1,12 +1,15 @@
-"""A scene of objects as GLSL: every node's file spliced under its own prefix, and the calls that join them.
+"""A scene of objects as GLSL: every node's files spliced under its own prefix, and the templates that join them.
 
 Each visible node of the tree, numbered depth first, gets a prefix oN. Its files are included renamed:
-core/object.glsl as oN (transform and material uniforms), its shape or fractal as oNf, its operator as
-oNop, its deformations as oNd0, oNd1 ... and its domain operations as oNm0, oNm1 ... So two objects
-made from one file have their own uniforms, and a parameter is the uniform PREFIX_KEY.
+core/object.glsl as oN (transform and material uniforms), its shape or fractal as oN_f, its operator as
+oN_op, its deformations as oN_d0, oN_d1 ... and its domain operations as oN_m0, oN_m1 ... So two objects
+made from one file have their own uniforms, and a parameter is the uniform PREFIX_KEY. Then
+core/tree_node.glsl as oN: the node's distance, its bound and its join with the siblings before it, and
+after every node core/tree_root.glsl: the scene's scene_de, scene_bound, scene_material and step factor.
 
-What is written here is only the order of calls; every formula is in the node files. The structure (no
-parameter values) decides the source: a slider never recompiles, a new node does, once.
+What is written here is only #include lines and #defines that say what a node is and name the functions
+it is joined with (its members', the sibling's before it); every formula is in the GLSL files. The
+structure (no parameter values) decides the source: a slider never recompiles, a new node does, once.
 """
 
 from __future__ import annotations
@@ -17,6 +20,11 @@ from ..library import catalog
 from ..model.scene_objects import SceneObject
 
 FOLDERS = {"fractal": "fractals", "shape": "shapes"}
+SHARED_FILE = "core/scene_tree.glsl"  # what the joins share, once
+OBJECT_FILE = "core/object.glsl"      # a node's transform and material, per node
+NODE_FILE = "core/tree_node.glsl"     # a node's distance, bound and join, per node
+ROOT_FILE = "core/tree_root.glsl"     # the scene, once, last
+MAX_MODIFIERS = 4  # the deformations, and the domain operations, of one node core/tree_node.glsl has slots for
 
 
 def structure(objects: tuple[SceneObject, ...]) -> tuple:
@@ -25,48 +33,59 @@ def structure(objects: tuple[SceneObject, ...]) -> tuple:
                   structure(o.objects)) for o in objects if not o.hidden)
 
 
-def includes(tree: tuple) -> list[str]:
-    """The #include lines of every node's files, each under its prefix."""
-    lines = []
-    for prefix, (kind, name, op, deforms, domains, _), _ in _layout(tree, _members_of)[0]:
-        lines.append(f'#include "core/object.glsl" as {prefix}')
-        if kind in FOLDERS:
-            lines.append(f'#include "{FOLDERS[kind]}/{name}.glsl" as {prefix}f')
-        lines.append(f'#include "operators/{op}.glsl" as {prefix}op')
-        lines += [f'#include "deform/{t}.glsl" as {prefix}d{j}' for j, t in enumerate(deforms)]
-        lines += [f'#include "domain/{t}.glsl" as {prefix}m{j}' for j, t in enumerate(domains)]
-    return lines
-
-
-def glue(tree: tuple) -> str:
-    """scene_de, scene_bound and scene_material for the tree, after its files are included."""
+def source_lines(tree: tuple) -> list[str]:
+    """The root source's lines for a tree (structure()): the shared file, then each node, callees first
+    (members before their group, earlier siblings before later ones), then the root."""
     nodes, roots = _layout(tree, _members_of)
-    out = [_node_functions(prefix, node, members) for prefix, node, members in reversed(nodes)]  # callees first
-    out.append(_combination("root_distance", roots))
+    by_prefix = {prefix: (node, members) for prefix, node, members in nodes}
+    after = {later: earlier for siblings in [roots] + [members for _, _, members in nodes]
+             for earlier, later in zip(siblings, siblings[1:])}
+    steps_before = dict(zip([prefix for prefix, _, _ in nodes],
+                            ["TREE_OPERATORS_STEP_FACTOR"] + [f"{prefix}_STEPS" for prefix, _, _ in nodes]))
     steepest = max([1.0] + [float(catalog.nodes("operator")[node[2]].attrs.get("lipschitz", "1")) for _, node, _ in nodes])
-    # the fractals' declared step factors, and the operators' declared Lipschitz factors
-    factors = " * ".join([f"{1.0 / steepest!r}"] + [f"{prefix}f_step_factor" for prefix, node, _ in nodes
-                                                        if node[0] == "fractal"])
-    out.append(f"""\
-real scene_de(vec3r point, inout Orbit orbit) {{
-    Material unused;
-    return real(root_distance(vec3(point), orbit, unused));
-}}
-float scene_bound() {{ return {_bound_of(roots)}; }}
-#define SCENE_MATERIALS
-Material scene_material(vec3 p) {{
-    Orbit orbit = orbit_start();
-    Material material;
-    root_distance(p, orbit, material);
-    return material;
-}}
-#define SCENE_STEP_FACTOR ({factors})""")
-    return "\n".join(out)
+    lines = [f'#include "{SHARED_FILE}"', f"#define TREE_OPERATORS_STEP_FACTOR {1.0 / steepest!r}"]
+
+    def emit(prefixes: list[str]) -> None:
+        for prefix in prefixes:
+            node, members = by_prefix[prefix]
+            emit(members)
+            lines.extend(_node_lines(prefix, node, members, after.get(prefix), steps_before[prefix]))
+    emit(roots)
+    if roots:
+        lines += [f"#define TREE_DISTANCE {roots[-1]}_joined_distance", f"#define TREE_RADIUS {roots[-1]}_joined_radius"]
+    last = f"{nodes[-1][0]}_STEPS" if nodes else "TREE_OPERATORS_STEP_FACTOR"
+    return lines + [f"#define TREE_STEPS {last}", f'#include "{ROOT_FILE}"']
+
+
+def _node_lines(prefix: str, node: tuple, members: list[str], earlier: str | None, steps_before: str) -> list[str]:
+    """One node's files under its prefix, the #defines core/tree_node.glsl reads, and that file."""
+    kind, name, op, deforms, domains, _ = node
+    if len(deforms) > MAX_MODIFIERS or len(domains) > MAX_MODIFIERS:
+        raise ValueError(f"an object has {len(deforms)} deformations and {len(domains)} domain operations: "
+                         f"{NODE_FILE} takes at most {MAX_MODIFIERS} of each")
+    lines = [f'#include "{OBJECT_FILE}" as {prefix}']
+    if kind in FOLDERS:
+        lines.append(f'#include "{FOLDERS[kind]}/{name}.glsl" as {prefix}_f')
+    lines.append(f'#include "operators/{op}.glsl" as {prefix}_op')
+    lines += [f'#include "deform/{t}.glsl" as {prefix}_d{j}' for j, t in enumerate(deforms)]
+    lines += [f'#include "domain/{t}.glsl" as {prefix}_m{j}' for j, t in enumerate(domains)]
+    lines.append(f"#define {prefix}_{kind.upper()}")
+    for j, t in enumerate(deforms):
+        moves = catalog.nodes("deform")[t].attrs.get("kind", "point")
+        lines += [f"#define {prefix}_DEFORM_{j}", f"#define {prefix}_DEFORM_{j}_{moves.upper()}"]
+    lines += [f"#define {prefix}_DOMAIN_{j}" for j in range(len(domains))]
+    if members:
+        lines += [f"#define {prefix}_MEMBERS_DISTANCE {members[-1]}_joined_distance",
+                  f"#define {prefix}_MEMBERS_RADIUS {members[-1]}_joined_radius"]
+    if earlier:
+        lines += [f"#define {prefix}_AFTER_DISTANCE {earlier}_joined_distance",
+                  f"#define {prefix}_AFTER_RADIUS {earlier}_joined_radius"]
+    return lines + [f"#define {prefix}_STEPS_BEFORE {steps_before}", f'#include "{NODE_FILE}" as {prefix}']
 
 
 def _layout(nodes: tuple, members_of) -> tuple[list[tuple[str, Any, list[str]]], list[str]]:
     """(prefix, node, its members' prefixes) for every node, numbered depth first, and the top level's
-    prefixes: the one numbering that the includes, the glue and the uniforms share."""
+    prefixes: the one numbering that the source and the uniforms share."""
     counter = iter(range(1 << 30))
     laid: list[tuple[str, Any, list[str]]] = []
 
@@ -86,74 +105,8 @@ def _members_of(node: tuple) -> tuple:
     return node[5]
 
 
-def _node_functions(prefix: str, node: tuple, members: list[str]) -> str:
-    """oN_distance(p, orbit, material): the node's distance in its parent's space, and oN_radius()."""
-    kind, name, _, deforms, domains, _ = node
-    kinds = [catalog.nodes("deform")[t].attrs.get("kind", "point") for t in deforms]
-    moves = [f"    q = {prefix}m{j}_domain(q);" for j in range(len(domains))]
-    moves += [f"    q = {prefix}d{j}_deform(q);" for j, k in enumerate(kinds) if k == "point"]
-    changes = [f"    d = {prefix}d{j}_displace(q, d);" for j, k in enumerate(kinds) if k == "distance"]
-    steepness = " * ".join([f"{prefix}d{j}_lipschitz(reach)" for j in range(len(deforms))]) or "1.0"
-    if kind == "group":
-        body = [_combination(prefix + "_members", members)]
-        radius = _bound_of(members)
-        evaluate = f"    float d = {prefix}_members(q, orbit, material);"
-    else:
-        body = []
-        radius = f"{prefix}f_bound()"
-        call = f"float({prefix}f_de(vec3r(q), orbit))" if kind == "fractal" else f"{prefix}f_de(q)"
-        evaluate = f"    material = {prefix}_material();\n    g_object_id = {prefix}_id;\n    float d = {call};"
-    # the object's own bound, through each deformation, then through each domain operation (outermost last)
-    bound = radius
-    for j in range(len(deforms)):
-        bound = f"{prefix}d{j}_bound({bound})"
-    for j in reversed(range(len(domains))):
-        bound = f"{prefix}m{j}_bound({bound})"
-    return "\n".join(body + [f"""\
-float {prefix}_radius() {{ return {prefix}_bound({bound}); }}
-float {prefix}_distance(vec3 p, inout Orbit orbit, inout Material material) {{
-    vec3 q = {prefix}_local(p);
-    float radius = {radius};
-    float reach = radius < 0.0 ? quality_max_distance : radius; // where the deformations' steepness counts
-{chr(10).join(moves)}
-{evaluate}
-{chr(10).join(changes)}
-    return d * {prefix}_scale / ({steepness});
-}}"""])
-
-
-def _combination(name: str, members: list[str]) -> str:
-    """name(p, orbit, material): the members joined in order, each by its own operator."""
-    lines = [f"float {name}(vec3 p, inout Orbit orbit, inout Material material) {{",
-             f"    float d = {members[0]}_distance(p, orbit, material);"] if members else \
-        [f"float {name}(vec3 p, inout Orbit orbit, inout Material material) {{", "    float d = SAFE_HUGE;"]
-    for member in members[1:]:
-        lines += ["    {",
-                  "        Orbit other = orbit_start();",
-                  "        Material theirs;",
-                  "        float ours = g_object_id;",
-                  f"        float e = {member}_distance(p, other, theirs);",
-                  f"        vec2 joined = {member}op_op(d, e);",
-                  "        if (joined.y > 0.5) orbit = other;",
-                  "        else g_object_id = ours;",
-                  "        material = mix_material(material, theirs, joined.y);",
-                  "        d = joined.x;",
-                  "    }"]
-    return "\n".join(lines + ["    return d;", "}"])
-
-
-def _bound_of(members: list[str]) -> str:
-    """The radius holding all members, or -1 if any is unbounded."""
-    if not members:
-        return "1.0"
-    expression = f"{members[0]}_radius()"
-    for member in members[1:]:
-        expression = f"bound_join({expression}, {member}_radius(), {member}op_margin())"
-    return expression
-
-
 def uniforms(objects: tuple[SceneObject, ...], colouring, lighting) -> dict[str, Any]:
-    """Every uniform value of the objects' nodes, under the names glue() gives them."""
+    """Every uniform value of the objects' nodes, under the prefixes source_lines() gives them."""
     import numpy as np  # here, not at the top: `fractalview list` and a Ctrl-C at start need no numpy
 
     from ..reference.transforms import rotation_xyz
@@ -177,12 +130,12 @@ def uniforms(objects: tuple[SceneObject, ...], colouring, lighting) -> dict[str,
         values[f"{prefix}_reflectivity"] = float(material["reflectivity"])
         unit = obj.unit()
         if unit is not None:
-            _put(values, f"{prefix}f", unit.params, obj.params)
-        _put(values, f"{prefix}op", catalog.nodes("operator")[obj.op].params, obj.op_params)
+            _put(values, f"{prefix}_f", unit.params, obj.params)
+        _put(values, f"{prefix}_op", catalog.nodes("operator")[obj.op].params, obj.op_params)
         for j, m in enumerate(obj.deform):
-            _put(values, f"{prefix}d{j}", catalog.nodes("deform")[m.type].params, m.params)
+            _put(values, f"{prefix}_d{j}", catalog.nodes("deform")[m.type].params, m.params)
         for j, m in enumerate(obj.domain):
-            _put(values, f"{prefix}m{j}", catalog.nodes("domain")[m.type].params, m.params)
+            _put(values, f"{prefix}_m{j}", catalog.nodes("domain")[m.type].params, m.params)
     return values
 
 

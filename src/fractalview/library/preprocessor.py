@@ -10,7 +10,9 @@ A file is spliced in at most once (include-once), so shared helpers may be inclu
 
 `#include "shapes/box.glsl" as o3` splices a file once more under another name: every identifier that
 starts with the file's stem and an underscore (box_size, box_de) starts with o3_ instead. That is how one
-shape, fractal or operator file serves several objects of a scene, each with its own uniforms.
+shape, fractal or operator file serves several objects of a scene, each with its own uniforms. The rename
+reaches the file's directives too, so a template spliced once per node (core/tree_node.glsl) tests
+`#ifdef tree_node_GROUP` and so reads its own node's `#define o3_GROUP`.
 """
 
 from __future__ import annotations
