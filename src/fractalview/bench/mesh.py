@@ -17,6 +17,7 @@ import moderngl
 import numpy as np
 
 from ..compose.shader_build import fragment_source
+from ..library import catalog
 from ..library.paths import scenes_dir
 from ..model.camera_frame import view_frame
 from ..model.scene_io import load_scene
@@ -25,28 +26,8 @@ from ..rendering.renderer import Renderer
 from .effects import bare
 from .timing import frame_seconds, machine_description
 
-MESH_VERTEX = """
-#version 330 core
-uniform mat4 u_view_projection;
-in vec3 in_position;
-in vec3 in_normal;
-out vec3 v_normal;
-void main() {
-    v_normal = in_normal;
-    gl_Position = u_view_projection * vec4(in_position, 1.0);
-}
-"""
-MESH_FRAGMENT = """
-#version 330 core
-uniform vec3 u_sun;
-in vec3 v_normal;
-out vec4 colour;
-void main() {
-    float diffuse = max(dot(normalize(v_normal), u_sun), 0.0);
-    vec3 linear = vec3(0.85, 0.55, 0.3) * (0.25 + diffuse);
-    colour = vec4(pow(clamp(linear, 0.0, 1.0), vec3(1.0 / 2.2)), 1.0);
-}
-"""
+MESH_VERTEX = "bench/mesh.vert"    # the mesh's program: shaders/bench/, read through the library
+MESH_FRAGMENT = "bench/mesh.frag"
 
 
 def sponge_cells(level: int) -> np.ndarray:
@@ -122,7 +103,8 @@ def measure_mesh(renderer: Renderer, level: int, scene, width: int, height: int,
     start = time.perf_counter()
     vertices, indices = sponge_mesh(level)
     build = time.perf_counter() - start
-    program = ctx.program(vertex_shader=MESH_VERTEX, fragment_shader=MESH_FRAGMENT)
+    program = ctx.program(vertex_shader=catalog.read_shader(MESH_VERTEX),
+                          fragment_shader=catalog.read_shader(MESH_FRAGMENT))
     start = time.perf_counter()
     vbo, ibo = ctx.buffer(vertices.tobytes()), ctx.buffer(indices.tobytes())
     ctx.finish()
