@@ -52,7 +52,7 @@ def test_it_is_in_the_program_only_when_the_scene_asks_for_it():
     scene = scene_of("mandelbulb")
     assert "reflections" not in fragment_source(scene).text
     text = fragment_source(with_reflections(scene)).text
-    assert "#define STAGE_AFTER_SHADE(colour, h, n, rd) reflections_after_shade(colour, h, n, rd)" in text
+    assert "#define STAGE_AFTER_SHADE_EFFECT_0 reflections_after_shade" in text
 
 
 def test_reflections_change_surface_pixels_only(renderer):

@@ -135,3 +135,16 @@ def test_a_degenerate_view_is_refused_where_the_scene_is_made(offset):
     scene = load_scene(ROOT / "scenes/menger.toml")
     with pytest.raises(SceneError, match=r"\[camera\] target: must differ from the position"):
         scene.with_camera(target=tuple(c + offset for c in scene.camera["position"]))
+
+
+@pytest.mark.parametrize("kind, entry", [("deform", {"type": "twist", "rate": 0.1}),
+                                         ("domain", {"type": "mirror", "x": True})])
+def test_more_modifiers_than_an_object_has_slots_for_are_refused_where_the_scene_is_read(kind, entry):
+    from fractalview.model.scene_objects import MAX_MODIFIERS
+
+    fits = [{"shape": "sphere", kind: [entry] * MAX_MODIFIERS}]
+    assert len(getattr(scene_from_dict({"objects": fits}, "s.toml").objects[0], kind)) == MAX_MODIFIERS
+    too_many = [{"shape": "sphere", kind: [entry] * (MAX_MODIFIERS + 1)}]
+    with pytest.raises(SceneError, match=rf"s\.toml: objects\[0\] {kind}: {MAX_MODIFIERS + 1} of them, at most "
+                                         rf"{MAX_MODIFIERS} an object"):
+        scene_from_dict({"objects": too_many}, "s.toml")

@@ -27,10 +27,7 @@ def run(argv: list[str]) -> int:
                         "[animation] shutter, 0)")
     parser.add_argument("--overwrite", action="store_true", help="replace OUT.mp4, or frames in OUT_DIR that hold "
                         "something else")
-    arguments.farm_arguments(parser, "the frames")
-    arguments.embedded_code_argument(parser)
-    args = parser.parse_args(argv)
-    arguments.allow_embedded_code(args)
+    args = arguments.parsed(parser, argv, "the frames")
     import os
 
     from .. import load_scene

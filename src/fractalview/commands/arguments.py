@@ -84,16 +84,19 @@ def samples(text: str) -> int:
     return value
 
 
-def embedded_code_argument(parser) -> None:
+def parsed(parser, argv: list[str], farmed: str | None = None):
+    """argv parsed, with the flags every command that opens scenes shares: --allow-embedded-code (taken
+    into account here), and the farm's --workers and --scheduler for `farmed` ("the frames") where given."""
+    from ..formulas import embed as formula_embed
+
+    if farmed:
+        farm_arguments(parser, farmed)
     parser.add_argument("--allow-embedded-code", action="store_true",
                         help="compile the GLSL of formulas a PNG, EXR or TIFF carries and this machine lacks (code from "
                         "a picture runs on your GPU: only for pictures you trust)")
-
-
-def allow_embedded_code(args) -> None:
-    from ..formulas import embed as formula_embed
-
+    args = parser.parse_args(argv)
     formula_embed.allow(args.allow_embedded_code)
+    return args
 
 
 def farm_arguments(parser, what: str) -> None:

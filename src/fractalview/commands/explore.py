@@ -14,9 +14,7 @@ def run(argv: list[str]) -> int:
     parser.add_argument("--screenshots", type=Path, metavar="DIR", help="folder for screenshots (default screenshots/)")
     parser.add_argument("--budget", type=arguments.positive, metavar="MS", help="frame time to hold while moving (default 66)")
     parser.add_argument("--samples", type=arguments.positive, metavar="N", help="samples accumulated when still (default 4)")
-    arguments.embedded_code_argument(parser)
-    args = parser.parse_args(argv)
-    arguments.allow_embedded_code(args)
+    args = arguments.parsed(parser, argv)
     from ..explorer import explore
 
     return explore(args.scene, window=args.window, screenshots=args.screenshots,

@@ -29,10 +29,7 @@ def run(argv: list[str]) -> int:
                         "picture's own, else 8)")
     parser.add_argument("--passes", metavar="LIST", help="an EXR's layers beside its linear colour, a comma list "
                         "of depth, normal, ao, steps, object_id, or none (default: a picture's own, else none)")
-    arguments.farm_arguments(parser, "the image's tiles")
-    arguments.embedded_code_argument(parser)
-    args = parser.parse_args(argv)
-    arguments.allow_embedded_code(args)
+    args = arguments.parsed(parser, argv, "the image's tiles")
     import contextlib
     import os
 

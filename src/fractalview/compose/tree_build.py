@@ -17,14 +17,13 @@ from __future__ import annotations
 from typing import Any
 
 from ..library import catalog
-from ..model.scene_objects import SceneObject
+from ..model.scene_objects import MAX_MODIFIERS, SceneObject
 
 FOLDERS = {"fractal": "fractals", "shape": "shapes"}
 SHARED_FILE = "core/scene_tree.glsl"  # what the joins share, once
 OBJECT_FILE = "core/object.glsl"      # a node's transform and material, per node
 NODE_FILE = "core/tree_node.glsl"     # a node's distance, bound and join, per node
 ROOT_FILE = "core/tree_root.glsl"     # the scene, once, last
-MAX_MODIFIERS = 4  # the deformations, and the domain operations, of one node core/tree_node.glsl has slots for
 
 
 def structure(objects: tuple[SceneObject, ...]) -> tuple:
@@ -60,9 +59,7 @@ def source_lines(tree: tuple) -> list[str]:
 def _node_lines(prefix: str, node: tuple, members: list[str], earlier: str | None, steps_before: str) -> list[str]:
     """One node's files under its prefix, the #defines core/tree_node.glsl reads, and that file."""
     kind, name, op, deforms, domains, _ = node
-    if len(deforms) > MAX_MODIFIERS or len(domains) > MAX_MODIFIERS:
-        raise ValueError(f"an object has {len(deforms)} deformations and {len(domains)} domain operations: "
-                         f"{NODE_FILE} takes at most {MAX_MODIFIERS} of each")
+    assert len(deforms) <= MAX_MODIFIERS and len(domains) <= MAX_MODIFIERS, "scene_objects refuses more"
     lines = [f'#include "{OBJECT_FILE}" as {prefix}']
     if kind in FOLDERS:
         lines.append(f'#include "{FOLDERS[kind]}/{name}.glsl" as {prefix}_f')

@@ -41,6 +41,7 @@ MATERIAL = Unit("section", "material", "<engine>", "An object's colours (else th
 FORMULAS = ("fractal", "shape")  # what a leaf object is made of
 OBJECT_KEYS = FORMULAS + ("params", "transform", "op", "deform", "domain", "material", "hidden", "objects")
 DEFAULT_OP = "union"
+MAX_MODIFIERS = 4  # deformations, and domain operations, of one object: core/tree_node.glsl has slots for so many
 # OpenGL 3.3 promises 1024 uniform components to a fragment shader; the engine, the sections and the
 # effects take up to about 300 of them (vec3s count 4: they are padded).
 OBJECT_UNIFORM_COMPONENTS = 700
@@ -184,6 +185,9 @@ def _modifiers(given: Any, kind: str, source: str, where: str) -> tuple[Modifier
     known = catalog.nodes(kind)
     if not isinstance(given, list):
         raise SceneError(f"{source}: {where} {kind}: expected an array of tables like {{ type = NAME, ... }}")
+    if len(given) > MAX_MODIFIERS:
+        raise SceneError(f"{source}: {where} {kind}: {len(given)} of them, at most {MAX_MODIFIERS} an object "
+                         "(a group of objects takes its own)")
     out = []
     for i, entry in enumerate(given):
         here = f"{where}.{kind}[{i}]"
