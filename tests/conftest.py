@@ -28,7 +28,9 @@ os.environ["XDG_CACHE_HOME"] = tempfile.mkdtemp(prefix="fractalview-tests-cache-
 # Mesa's on-disk shader cache would live under that empty XDG_CACHE_HOME: kept under the build tree
 # instead, so that a program compiled once (llvmpipe's JIT) is read back by every later process and run
 # (tests/test_startup.py measures a cold start with a folder of its own).
-os.environ["MESA_SHADER_CACHE_DIR"] = str(ROOT / "build" / "mesa-shader-cache")
+MESA_CACHE = ROOT / "build" / "mesa-shader-cache"
+MESA_CACHE.mkdir(parents=True, exist_ok=True)  # Mesa makes the cache's folder, not its parents (else: none)
+os.environ["MESA_SHADER_CACHE_DIR"] = str(MESA_CACHE)
 os.environ.pop("MESA_SHADER_CACHE_DISABLE", None)
 # Each CLI and explorer process the tests start imports fractalview: compiled once into __pycache__,
 # not again by each process (some environments set this to keep checkouts clean).

@@ -35,6 +35,7 @@ def test_with_neither_the_error_names_both_in_one_line(monkeypatch):
 
 
 def test_the_real_context_is_had():
-    ctx = context.new_headless_context()
-    assert ctx.version_code >= 330
-    ctx.release()
+    # the process's own: a new context would be made current on this thread, and the session's renderer
+    # would then draw without its own (GL_INVALID_OPERATION in every later test)
+    ctx = context.headless_context()
+    assert ctx.version_code >= 330 and ctx is context.headless_context()
