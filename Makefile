@@ -17,8 +17,13 @@ $(STAMP): pyproject.toml
 run: $(STAMP)
 	$(BIN)/fractalview $(SCENE)
 
+# Two test processes, a test file each at a time (its module fixtures stay in one process): the suite
+# waits on other processes (the explorer's frames, the farm's workers, the CLI) as much as it computes, so
+# two fill the cores that one leaves idle (405 s -> 228 s on 2 cores, README "Tests")
+TEST_PROCESSES ?= 2
+
 test: $(STAMP)
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -n $(TEST_PROCESSES) --dist loadfile
 
 reference-images: $(STAMP)
 	$(BIN)/python tests/reference_images.py
