@@ -1,6 +1,7 @@
 """Benchmarks: what each knob and effect costs in time, written as tables into a report folder: docs/ in
 fractalview's own checkout (the reports are its documentation there), else a new fractalview-bench/ in the
-current folder. Only this __init__ is light: the benchmarks import the renderer and are imported one at a time."""
+current folder. Only this __init__ is light: the benchmarks import the renderer and are imported one at a time.
+They may import anything of the package (the explorer's viewer included); only the command line imports them."""
 
 from __future__ import annotations
 

@@ -21,6 +21,10 @@
     settings.py           the environment variables it reads
 
 docs/explorer.md describes the keys, the panel and the settings.
+
+It sits above everything but the command line: it imports the model, playback, compose, rendering,
+outputs, formats, formulas and the references (the camera's distance to the surface); nothing below
+imports it.
 """
 
 from __future__ import annotations

@@ -10,4 +10,7 @@ pixels; scenes travel as their TOML text and formulas as their source (formula_e
 worker with none of the client's files rebuilds exactly the scene the client has (TOML keeps every float
 as repr writes it) and the output is byte for byte what the in-process path writes. Dask schedules,
 retries, moves the data and reruns the tasks of a worker that died.
+
+It imports the model, compose, rendering, outputs (the pixels of a frame) and formulas (the formulas
+tasks carry); outputs/animate.py and the command line submit to it.
 """

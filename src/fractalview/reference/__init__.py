@@ -3,6 +3,9 @@
 Each module offers de(points, params), inside(points, params) and bound(params), where points is an
 N x 3 float64 array and params the scene's [params] table. They are the oracle for the shader's DEs and
 what the CPU side uses for the distance at the camera.
+
+It imports numpy, library/ and compose.hybrid_build (a hybrid's schedule, as the shader chains it);
+no GL.
 """
 
 from __future__ import annotations
