@@ -17,6 +17,7 @@ from conftest import scene_of
 
 EFFECT_FILES = sorted((shaders_dir() / "effects").glob("*.glsl"))
 CORE_CALLERS = ("core/main.glsl", "core/march.glsl", "core/orbit.glsl", "core/lights.glsl")
+EFFECTS_TEMPLATE = "core/stage_effects.glsl"  # declares and calls a stage's effects, spliced as STAGE_<STAGE>
 STAGE_FILES = tuple(f"{STAGE_FOLDER}/{stage}.glsl" for stage in STAGES)
 _HEADER = re.compile(r"^// @effect\b(.*)$", re.M)
 
@@ -24,8 +25,8 @@ _HEADER = re.compile(r"^// @effect\b(.*)$", re.M)
 def signature(stage: str) -> tuple[str, str]:
     """(returns, parameters) of the stage's effect functions, as its file declares the first one's."""
     text = (shaders_dir() / STAGE_FOLDER / f"{stage}.glsl").read_text()
-    found = re.search(rf"^(\w+) STAGE_{stage.upper()}_EFFECT_0\(([^)]*)\);", text, re.M)
-    assert found, f"{STAGE_FOLDER}/{stage}.glsl declares no STAGE_{stage.upper()}_EFFECT_0(...)"
+    found = re.search(rf"^#define STAGE_{stage.upper()}_SIGNATURE\(f\) (\w+) f\(([^)]*)\)$", text, re.M)
+    assert found, f"{STAGE_FOLDER}/{stage}.glsl declares no STAGE_{stage.upper()}_SIGNATURE(f)"
     return found.group(1), found.group(2)
 
 
@@ -92,6 +93,7 @@ def test_every_stage_is_called_by_the_core_which_includes_its_file():
 
 
 def test_the_stages_are_the_files_of_the_stage_folder_each_with_its_slots_and_default():
+    template = (shaders_dir() / EFFECTS_TEMPLATE).read_text()
     assert sorted(p.stem for p in (shaders_dir() / STAGE_FOLDER).glob("*.glsl")) == sorted(STAGES)
     for stage, most in STAGES.items():
         text = (shaders_dir() / STAGE_FOLDER / f"{stage}.glsl").read_text()
@@ -99,6 +101,8 @@ def test_the_stages_are_the_files_of_the_stage_folder_each_with_its_slots_and_de
         assert re.search(rf"^#ifndef {hook}$", text, re.M), f"{stage}: the hook is not declared under #ifndef"
         assert len(re.findall(rf"^#define {hook}\(", text, re.M)) == 2, f"{stage}: the hook and its default"
         slots = sorted(set(map(int, re.findall(rf"^#ifdef STAGE_{stage.upper()}_EFFECT_(\d+)$", text, re.M))))
+        if f'#include "{EFFECTS_TEMPLATE}" as {hook}' in text:  # the template declares and calls the others
+            slots += map(int, re.findall(r"^#ifdef stage_effects_EFFECT_(\d+)$", template, re.M))
         assert slots == list(range(most)), f"{stage}: slots {slots}, the builder names up to {most}"
 
 
@@ -114,7 +118,7 @@ def test_every_hook_is_declared_before_it_is_called():
     for stage in STAGES:
         calls = [i for i in body if f"STAGE_{stage.upper()}(" in lines[i] and "//" not in lines[i].split("STAGE_")[0]]
         returns, _ = signature(stage)
-        prototypes = [i for i in body if lines[i].startswith(f"{returns} STAGE_{stage.upper()}_EFFECT_0(")]
+        prototypes = [i for i in body if lines[i].startswith(f"STAGE_{stage.upper()}_SIGNATURE(STAGE_{stage.upper()}_EFFECT_0);")]
         hooks = [i for i, line in enumerate(lines) if line.startswith(f"#define STAGE_{stage.upper()}(")]
         assert calls and prototypes and hooks, stage
         assert prototypes[0] < hooks[0] < calls[0], f"STAGE_{stage.upper()} is called before it is declared"
@@ -137,9 +141,12 @@ def test_two_occlusion_effects_multiply():
     assert defines == {"STAGE_OCCLUSION_EFFECT_0": "ao_occlusion", "STAGE_OCCLUSION_EFFECT_1": "ao_steps_occlusion"}
     text = fragment_source(bare().with_effect("ao", True).with_effect("ao_steps", True)).text
     assert "#define STAGE_OCCLUSION(h, n) stage_occlusion(h, n)" in text
+    assert "#define STAGE_OCCLUSION_CALL(f) value *= f(h, n);" in text
+    assert "#define STAGE_OCCLUSION_CALL_1 STAGE_OCCLUSION_CALL(STAGE_OCCLUSION_EFFECT_1)" in text
+    assert "#define STAGE_OCCLUSION_CALL_2" in text.splitlines()  # an empty slot calls nothing
     body = [line.strip() for line in text.splitlines() if not line.startswith("#line")]
-    start = body.index("float value = STAGE_OCCLUSION_EFFECT_0(h, n);")
-    assert body[start + 1:start + 3] == ["value *= STAGE_OCCLUSION_EFFECT_1(h, n);", "return value;"]
+    start = body.index("float value = 1.0;")
+    assert body[start + 1:start + 3] == ["STAGE_OCCLUSION_CALLS", "return value;"]
 
 
 def test_two_occlusion_effects_darken_more_than_either(renderer):

@@ -88,8 +88,8 @@ def _contract_names() -> set[str]:
     names = set()
     for path in sorted((shaders_dir() / "core").rglob("*.glsl")):
         for name in re.findall(r"^#ifn?def (\w+)", path.read_text(), re.M):
-            name = re.sub(r"_\d+", "_k", name.replace("tree_node_", "oN_"))
-            if re.match(r"STAGE_\w+_EFFECT_k$", name):
+            name = re.sub(r"_\d+", "_k", name.replace("tree_node_", "oN_").replace("stage_effects_", "STAGE_<STAGE>_"))
+            if re.match(r"STAGE_\S+_EFFECT_k$", name):
                 name = "STAGE_<STAGE>_EFFECT_k"
             if not name.startswith(("QUALITY_", "HYBRID_DE_")):
                 names.add(name)

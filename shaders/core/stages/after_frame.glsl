@@ -9,27 +9,11 @@
 // colour through each in turn, in that order. Without any, the colour as it came.
 #ifndef STAGE_AFTER_FRAME
 #ifdef STAGE_AFTER_FRAME_EFFECT_0
-vec3 STAGE_AFTER_FRAME_EFFECT_0(vec3 colour, Hit h);  // declared here: the effects' files may come later
-#ifdef STAGE_AFTER_FRAME_EFFECT_1
-vec3 STAGE_AFTER_FRAME_EFFECT_1(vec3 colour, Hit h);
-#endif
-#ifdef STAGE_AFTER_FRAME_EFFECT_2
-vec3 STAGE_AFTER_FRAME_EFFECT_2(vec3 colour, Hit h);
-#endif
-#ifdef STAGE_AFTER_FRAME_EFFECT_3
-vec3 STAGE_AFTER_FRAME_EFFECT_3(vec3 colour, Hit h);
-#endif
+#define STAGE_AFTER_FRAME_SIGNATURE(f) vec3 f(vec3 colour, Hit h)
+#define STAGE_AFTER_FRAME_CALL(f) colour = f(colour, h);
+#include "core/stage_effects.glsl" as STAGE_AFTER_FRAME
 vec3 stage_after_frame(vec3 colour, Hit h) {
-    colour = STAGE_AFTER_FRAME_EFFECT_0(colour, h);
-#ifdef STAGE_AFTER_FRAME_EFFECT_1
-    colour = STAGE_AFTER_FRAME_EFFECT_1(colour, h);
-#endif
-#ifdef STAGE_AFTER_FRAME_EFFECT_2
-    colour = STAGE_AFTER_FRAME_EFFECT_2(colour, h);
-#endif
-#ifdef STAGE_AFTER_FRAME_EFFECT_3
-    colour = STAGE_AFTER_FRAME_EFFECT_3(colour, h);
-#endif
+    STAGE_AFTER_FRAME_CALLS
     return colour;
 }
 #define STAGE_AFTER_FRAME(colour, h) stage_after_frame(colour, h)

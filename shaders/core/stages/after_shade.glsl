@@ -10,27 +10,11 @@
 // colour as it came.
 #ifndef STAGE_AFTER_SHADE
 #ifdef STAGE_AFTER_SHADE_EFFECT_0
-vec3 STAGE_AFTER_SHADE_EFFECT_0(vec3 colour, Hit h, vec3 n, vec3 rd);  // declared here: the effects' files may come later
-#ifdef STAGE_AFTER_SHADE_EFFECT_1
-vec3 STAGE_AFTER_SHADE_EFFECT_1(vec3 colour, Hit h, vec3 n, vec3 rd);
-#endif
-#ifdef STAGE_AFTER_SHADE_EFFECT_2
-vec3 STAGE_AFTER_SHADE_EFFECT_2(vec3 colour, Hit h, vec3 n, vec3 rd);
-#endif
-#ifdef STAGE_AFTER_SHADE_EFFECT_3
-vec3 STAGE_AFTER_SHADE_EFFECT_3(vec3 colour, Hit h, vec3 n, vec3 rd);
-#endif
+#define STAGE_AFTER_SHADE_SIGNATURE(f) vec3 f(vec3 colour, Hit h, vec3 n, vec3 rd)
+#define STAGE_AFTER_SHADE_CALL(f) colour = f(colour, h, n, rd);
+#include "core/stage_effects.glsl" as STAGE_AFTER_SHADE
 vec3 stage_after_shade(vec3 colour, Hit h, vec3 n, vec3 rd) {
-    colour = STAGE_AFTER_SHADE_EFFECT_0(colour, h, n, rd);
-#ifdef STAGE_AFTER_SHADE_EFFECT_1
-    colour = STAGE_AFTER_SHADE_EFFECT_1(colour, h, n, rd);
-#endif
-#ifdef STAGE_AFTER_SHADE_EFFECT_2
-    colour = STAGE_AFTER_SHADE_EFFECT_2(colour, h, n, rd);
-#endif
-#ifdef STAGE_AFTER_SHADE_EFFECT_3
-    colour = STAGE_AFTER_SHADE_EFFECT_3(colour, h, n, rd);
-#endif
+    STAGE_AFTER_SHADE_CALLS
     return colour;
 }
 #define STAGE_AFTER_SHADE(colour, h, n, rd) stage_after_shade(colour, h, n, rd)

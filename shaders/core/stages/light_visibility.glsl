@@ -11,27 +11,12 @@
 // of the light.
 #ifndef STAGE_LIGHT_VISIBILITY
 #ifdef STAGE_LIGHT_VISIBILITY_EFFECT_0
-float STAGE_LIGHT_VISIBILITY_EFFECT_0(vec3r p, vec3 n, vec3 l, real t, real reach);  // declared here: the effects' files may come later
-#ifdef STAGE_LIGHT_VISIBILITY_EFFECT_1
-float STAGE_LIGHT_VISIBILITY_EFFECT_1(vec3r p, vec3 n, vec3 l, real t, real reach);
-#endif
-#ifdef STAGE_LIGHT_VISIBILITY_EFFECT_2
-float STAGE_LIGHT_VISIBILITY_EFFECT_2(vec3r p, vec3 n, vec3 l, real t, real reach);
-#endif
-#ifdef STAGE_LIGHT_VISIBILITY_EFFECT_3
-float STAGE_LIGHT_VISIBILITY_EFFECT_3(vec3r p, vec3 n, vec3 l, real t, real reach);
-#endif
+#define STAGE_LIGHT_VISIBILITY_SIGNATURE(f) float f(vec3r p, vec3 n, vec3 l, real t, real reach)
+#define STAGE_LIGHT_VISIBILITY_CALL(f) value *= f(p, n, l, t, reach);
+#include "core/stage_effects.glsl" as STAGE_LIGHT_VISIBILITY
 float stage_light_visibility(vec3r p, vec3 n, vec3 l, real t, real reach) {
-    float value = STAGE_LIGHT_VISIBILITY_EFFECT_0(p, n, l, t, reach);
-#ifdef STAGE_LIGHT_VISIBILITY_EFFECT_1
-    value *= STAGE_LIGHT_VISIBILITY_EFFECT_1(p, n, l, t, reach);
-#endif
-#ifdef STAGE_LIGHT_VISIBILITY_EFFECT_2
-    value *= STAGE_LIGHT_VISIBILITY_EFFECT_2(p, n, l, t, reach);
-#endif
-#ifdef STAGE_LIGHT_VISIBILITY_EFFECT_3
-    value *= STAGE_LIGHT_VISIBILITY_EFFECT_3(p, n, l, t, reach);
-#endif
+    float value = 1.0;
+    STAGE_LIGHT_VISIBILITY_CALLS
     return value;
 }
 #define STAGE_LIGHT_VISIBILITY(p, n, l, t, reach) stage_light_visibility(p, n, l, t, reach)

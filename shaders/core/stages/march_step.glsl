@@ -10,27 +10,11 @@
 // NAME_march_step`. The hook calls each in turn, in that order (a statement). Without any, nothing.
 #ifndef STAGE_MARCH_STEP
 #ifdef STAGE_MARCH_STEP_EFFECT_0
-void STAGE_MARCH_STEP_EFFECT_0(inout Hit h, real t, real d, real eps);  // declared here: the effects' files may come later
-#ifdef STAGE_MARCH_STEP_EFFECT_1
-void STAGE_MARCH_STEP_EFFECT_1(inout Hit h, real t, real d, real eps);
-#endif
-#ifdef STAGE_MARCH_STEP_EFFECT_2
-void STAGE_MARCH_STEP_EFFECT_2(inout Hit h, real t, real d, real eps);
-#endif
-#ifdef STAGE_MARCH_STEP_EFFECT_3
-void STAGE_MARCH_STEP_EFFECT_3(inout Hit h, real t, real d, real eps);
-#endif
+#define STAGE_MARCH_STEP_SIGNATURE(f) void f(inout Hit h, real t, real d, real eps)
+#define STAGE_MARCH_STEP_CALL(f) f(h, t, d, eps);
+#include "core/stage_effects.glsl" as STAGE_MARCH_STEP
 void stage_march_step(inout Hit h, real t, real d, real eps) {
-    STAGE_MARCH_STEP_EFFECT_0(h, t, d, eps);
-#ifdef STAGE_MARCH_STEP_EFFECT_1
-    STAGE_MARCH_STEP_EFFECT_1(h, t, d, eps);
-#endif
-#ifdef STAGE_MARCH_STEP_EFFECT_2
-    STAGE_MARCH_STEP_EFFECT_2(h, t, d, eps);
-#endif
-#ifdef STAGE_MARCH_STEP_EFFECT_3
-    STAGE_MARCH_STEP_EFFECT_3(h, t, d, eps);
-#endif
+    STAGE_MARCH_STEP_CALLS
 }
 #define STAGE_MARCH_STEP(h, t, d, eps) stage_march_step(h, t, d, eps)
 #else

@@ -9,27 +9,12 @@
 // Without any, 1.0: all of the sky's light.
 #ifndef STAGE_OCCLUSION
 #ifdef STAGE_OCCLUSION_EFFECT_0
-float STAGE_OCCLUSION_EFFECT_0(Hit h, vec3 n);  // declared here: the effects' files may come later
-#ifdef STAGE_OCCLUSION_EFFECT_1
-float STAGE_OCCLUSION_EFFECT_1(Hit h, vec3 n);
-#endif
-#ifdef STAGE_OCCLUSION_EFFECT_2
-float STAGE_OCCLUSION_EFFECT_2(Hit h, vec3 n);
-#endif
-#ifdef STAGE_OCCLUSION_EFFECT_3
-float STAGE_OCCLUSION_EFFECT_3(Hit h, vec3 n);
-#endif
+#define STAGE_OCCLUSION_SIGNATURE(f) float f(Hit h, vec3 n)
+#define STAGE_OCCLUSION_CALL(f) value *= f(h, n);
+#include "core/stage_effects.glsl" as STAGE_OCCLUSION
 float stage_occlusion(Hit h, vec3 n) {
-    float value = STAGE_OCCLUSION_EFFECT_0(h, n);
-#ifdef STAGE_OCCLUSION_EFFECT_1
-    value *= STAGE_OCCLUSION_EFFECT_1(h, n);
-#endif
-#ifdef STAGE_OCCLUSION_EFFECT_2
-    value *= STAGE_OCCLUSION_EFFECT_2(h, n);
-#endif
-#ifdef STAGE_OCCLUSION_EFFECT_3
-    value *= STAGE_OCCLUSION_EFFECT_3(h, n);
-#endif
+    float value = 1.0;
+    STAGE_OCCLUSION_CALLS
     return value;
 }
 #define STAGE_OCCLUSION(h, n) stage_occlusion(h, n)

@@ -9,27 +9,11 @@
 // turn, in that order (a statement). Without any, nothing.
 #ifndef STAGE_ORBIT_STEP
 #ifdef STAGE_ORBIT_STEP_EFFECT_0
-void STAGE_ORBIT_STEP_EFFECT_0(inout Orbit orbit, vec3 z);  // declared here: the effects' files may come later
-#ifdef STAGE_ORBIT_STEP_EFFECT_1
-void STAGE_ORBIT_STEP_EFFECT_1(inout Orbit orbit, vec3 z);
-#endif
-#ifdef STAGE_ORBIT_STEP_EFFECT_2
-void STAGE_ORBIT_STEP_EFFECT_2(inout Orbit orbit, vec3 z);
-#endif
-#ifdef STAGE_ORBIT_STEP_EFFECT_3
-void STAGE_ORBIT_STEP_EFFECT_3(inout Orbit orbit, vec3 z);
-#endif
+#define STAGE_ORBIT_STEP_SIGNATURE(f) void f(inout Orbit orbit, vec3 z)
+#define STAGE_ORBIT_STEP_CALL(f) f(orbit, z);
+#include "core/stage_effects.glsl" as STAGE_ORBIT_STEP
 void stage_orbit_step(inout Orbit orbit, vec3 z) {
-    STAGE_ORBIT_STEP_EFFECT_0(orbit, z);
-#ifdef STAGE_ORBIT_STEP_EFFECT_1
-    STAGE_ORBIT_STEP_EFFECT_1(orbit, z);
-#endif
-#ifdef STAGE_ORBIT_STEP_EFFECT_2
-    STAGE_ORBIT_STEP_EFFECT_2(orbit, z);
-#endif
-#ifdef STAGE_ORBIT_STEP_EFFECT_3
-    STAGE_ORBIT_STEP_EFFECT_3(orbit, z);
-#endif
+    STAGE_ORBIT_STEP_CALLS
 }
 #define STAGE_ORBIT_STEP(orbit, z) stage_orbit_step(orbit, z)
 #else

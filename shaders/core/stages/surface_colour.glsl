@@ -11,7 +11,8 @@
 // Without any, the material's base colour (value).
 #ifndef STAGE_SURFACE_COLOUR
 #ifdef STAGE_SURFACE_COLOUR_EFFECT_0
-vec3 STAGE_SURFACE_COLOUR_EFFECT_0(Hit h, vec3 n);  // declared here: the effects' files may come later
+#define STAGE_SURFACE_COLOUR_SIGNATURE(f) vec3 f(Hit h, vec3 n)
+STAGE_SURFACE_COLOUR_SIGNATURE(STAGE_SURFACE_COLOUR_EFFECT_0);  // declared here: the effect's file may come later
 #define STAGE_SURFACE_COLOUR(value, h, n) STAGE_SURFACE_COLOUR_EFFECT_0(h, n)
 #else
 #define STAGE_SURFACE_COLOUR(value, h, n) (value)

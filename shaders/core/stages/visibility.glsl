@@ -9,27 +9,12 @@
 // product. Without any, 1.0: all of the sun.
 #ifndef STAGE_VISIBILITY
 #ifdef STAGE_VISIBILITY_EFFECT_0
-float STAGE_VISIBILITY_EFFECT_0(vec3r p, vec3 n, vec3 l, real t);  // declared here: the effects' files may come later
-#ifdef STAGE_VISIBILITY_EFFECT_1
-float STAGE_VISIBILITY_EFFECT_1(vec3r p, vec3 n, vec3 l, real t);
-#endif
-#ifdef STAGE_VISIBILITY_EFFECT_2
-float STAGE_VISIBILITY_EFFECT_2(vec3r p, vec3 n, vec3 l, real t);
-#endif
-#ifdef STAGE_VISIBILITY_EFFECT_3
-float STAGE_VISIBILITY_EFFECT_3(vec3r p, vec3 n, vec3 l, real t);
-#endif
+#define STAGE_VISIBILITY_SIGNATURE(f) float f(vec3r p, vec3 n, vec3 l, real t)
+#define STAGE_VISIBILITY_CALL(f) value *= f(p, n, l, t);
+#include "core/stage_effects.glsl" as STAGE_VISIBILITY
 float stage_visibility(vec3r p, vec3 n, vec3 l, real t) {
-    float value = STAGE_VISIBILITY_EFFECT_0(p, n, l, t);
-#ifdef STAGE_VISIBILITY_EFFECT_1
-    value *= STAGE_VISIBILITY_EFFECT_1(p, n, l, t);
-#endif
-#ifdef STAGE_VISIBILITY_EFFECT_2
-    value *= STAGE_VISIBILITY_EFFECT_2(p, n, l, t);
-#endif
-#ifdef STAGE_VISIBILITY_EFFECT_3
-    value *= STAGE_VISIBILITY_EFFECT_3(p, n, l, t);
-#endif
+    float value = 1.0;
+    STAGE_VISIBILITY_CALLS
     return value;
 }
 #define STAGE_VISIBILITY(p, n, l, t) stage_visibility(p, n, l, t)
