@@ -1,14 +1,14 @@
 """`fractalview animate SCENE -o OUT.mp4|OUT_DIR/`: every frame of an animated scene, as H.264 or PNG
 frames (resumed where frames are already there), in this process or on the farm."""
 
+import argparse
+import os
 import sys
 
 from . import arguments
 
 
 def run(argv: list[str]) -> int:
-    import argparse
-
     parser = argparse.ArgumentParser(prog="fractalview animate", description="Render every frame of an animated "
                                      "scene into an H.264 video (OUT.mp4) or a folder of PNG frames (OUT_DIR/), "
                                      "which resumes where an interrupted run stopped.")
@@ -28,7 +28,6 @@ def run(argv: list[str]) -> int:
     parser.add_argument("--overwrite", action="store_true", help="replace OUT.mp4, or frames in OUT_DIR that hold "
                         "something else")
     args = arguments.parsed(parser, argv, "the frames")
-    import os
 
     from .. import load_scene
     from ..outputs import animate

@@ -1,11 +1,11 @@
 """What several subcommands share: their argument types (sizes, regions, sample counts), the farm's
 and the embedded code's flags, the renderer they pick, and the progress bar and the lines they print."""
 
+import argparse
 import sys
+import time
 
 MAX_PIXELS = 64 * 10**6  # a frame held whole (video): its float arrays take ~60 bytes a pixel
-
-
 MAX_SIDE = 65535  # a render streamed band by band (big_render.py, the farm's too): any size a viewer opens
 
 
@@ -14,8 +14,6 @@ def count(n: int, noun: str) -> str:
 
 
 def width_height(text: str) -> tuple[int, int]:
-    import argparse
-
     try:
         w, h = (int(v) for v in text.lower().split("x"))
     except ValueError:
@@ -24,8 +22,6 @@ def width_height(text: str) -> tuple[int, int]:
 
 
 def size(text: str) -> tuple[int, int]:
-    import argparse
-
     w, h = width_height(text)
     if not (1 <= w <= 16384 and 1 <= h <= 16384) or w * h > MAX_PIXELS:
         raise argparse.ArgumentTypeError(
@@ -36,8 +32,6 @@ def size(text: str) -> tuple[int, int]:
 def render_size(text: str) -> tuple[int, int]:
     """render's --size: every render streams in bands (the farm's too), so only a side's length is
     bounded."""
-    import argparse
-
     w, h = width_height(text)
     if not (1 <= w <= MAX_SIDE and 1 <= h <= MAX_SIDE):
         raise argparse.ArgumentTypeError(f"size must be between 1x1 and {MAX_SIDE}x{MAX_SIDE}, got {text!r}")
@@ -45,8 +39,6 @@ def render_size(text: str) -> tuple[int, int]:
 
 
 def region(text: str) -> tuple[int, int, int, int]:
-    import argparse
-
     try:
         x, y, w, h = (int(v) for v in text.split(","))
     except ValueError:
@@ -57,8 +49,6 @@ def region(text: str) -> tuple[int, int, int, int]:
 
 
 def positive(text: str) -> int:
-    import argparse
-
     try:
         value = int(text)
     except ValueError:
@@ -70,8 +60,6 @@ def positive(text: str) -> int:
 
 def samples(text: str) -> int:
     """--aa N: a whole number in the range of [quality] aa."""
-    import argparse
-
     from ..model.sections import RENDER_SETTINGS
 
     aa = next(p for p in RENDER_SETTINGS if p.key == "aa")
@@ -144,14 +132,11 @@ class ProgressBar:
         self.label, self.unit, self.bar = label, unit, None
 
     def __enter__(self):
-        import time
-
         self.start = time.monotonic()
         return self
 
     def __call__(self, done: int, total: int) -> None:
         if self.bar is None:
-            import time
 
             if done >= total or time.monotonic() - self.start < self.DELAY_S:
                 return

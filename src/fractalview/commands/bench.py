@@ -1,16 +1,15 @@
 """`fractalview bench NAME`: one benchmark (bench/), its report written to --out or the default folder."""
 
-from . import arguments
+import argparse
+from pathlib import Path
 
+from . import arguments
 
 BENCHMARKS = ("scenes", "objects", "effects", "accuracy", "mesh", "zoom", "animation", "farm", "explorer", "idle",
               "startup", "cone", "scale")
 
 
 def run(argv: list[str]) -> int:
-    import argparse
-    from pathlib import Path
-
     from ..model.scene import SceneError
 
     parser = argparse.ArgumentParser(prog="fractalview bench", description="Measure what quality costs.")

@@ -1,12 +1,12 @@
 """`fractalview [SCENE]`: the explorer's window on a scene (the Mandelbulb without one)."""
 
+import argparse
+from pathlib import Path
+
 from . import arguments
 
 
 def run(argv: list[str]) -> int:
-    import argparse
-    from pathlib import Path
-
     parser = argparse.ArgumentParser(
         prog="fractalview", description="Explore a 3D fractal (subcommands: render, animate, list, bench, new, check).")
     parser.add_argument("scene", nargs="?", help="a .toml scene or a fractalview PNG (default: the Mandelbulb)")

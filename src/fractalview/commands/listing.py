@@ -2,14 +2,14 @@
 
 from __future__ import annotations
 
+import argparse
+
 TYPE_CHECKING = False
 if TYPE_CHECKING:
     from ..library.declarations import Param
 
 
 def run(argv: list[str]) -> int:
-    import argparse
-
     from ..library import catalog
     from ..model.scene_objects import MATERIAL, TRANSFORM
 

@@ -1,13 +1,15 @@
 """`fractalview render SCENE -o OUT`: a scene, or a picture fractalview wrote, to a PNG, EXR or TIFF of any
 size (streamed in bands), in this process or on the farm; a picture lends its record to the flags not given."""
 
+import argparse
+import contextlib
+import os
+from pathlib import Path
+
 from . import arguments
 
 
 def run(argv: list[str]) -> int:
-    import argparse
-    from pathlib import Path
-
     from ..formats.files import OutputError
 
     parser = argparse.ArgumentParser(prog="fractalview render", description="Render a scene to a PNG, an EXR or a TIFF.")
@@ -30,8 +32,6 @@ def run(argv: list[str]) -> int:
     parser.add_argument("--passes", metavar="LIST", help="an EXR's layers beside its linear colour, a comma list "
                         "of depth, normal, ao, steps, object_id, or none (default: a picture's own, else none)")
     args = arguments.parsed(parser, argv, "the image's tiles")
-    import contextlib
-    import os
 
     from .. import load_scene
     from ..formats.files import check_output
