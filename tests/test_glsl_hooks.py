@@ -84,11 +84,13 @@ def test_a_tree_of_objects_is_its_node_files_and_templates(monkeypatch):
 
 def _contract_names() -> set[str]:
     """Every name the core's files test with #ifdef/#ifndef, slot numbers as k and a node's prefix as oN
-    (the sections' option defines, QUALITY_..., are described once, as <SECTION>_<OPTION>_<CHOICE>)."""
+    (a node's modifier slot, oN_dj or oN_mj, as oN_<slot>; the sections' option defines, QUALITY_..., are
+    described once, as <SECTION>_<OPTION>_<CHOICE>)."""
     names = set()
     for path in sorted((shaders_dir() / "core").rglob("*.glsl")):
         for name in re.findall(r"^#ifn?def (\w+)", path.read_text(), re.M):
-            name = re.sub(r"_\d+", "_k", name.replace("tree_node_", "oN_").replace("stage_effects_", "STAGE_<STAGE>_"))
+            name = name.replace("tree_node_", "oN_").replace("tree_modifier_", "oN_<slot>_")
+            name = re.sub(r"_\d+", "_k", name.replace("stage_effects_", "STAGE_<STAGE>_"))
             if re.match(r"STAGE_\S+_EFFECT_k$", name):
                 name = "STAGE_<STAGE>_EFFECT_k"
             if not name.startswith(("QUALITY_", "HYBRID_DE_")):

@@ -3,12 +3,11 @@
 // splices this file once per visible node, `as oN` (every tree_node_ below becomes oN_), after the node's
 // own files under the same prefix: core/object.glsl as oN (transform, material, id), its shape or fractal
 // as oN_f, its operator as oN_op, its deformations as oN_d0 ... oN_d3 and its domain operations as
-// oN_m0 ... oN_m3. The nodes come callees first (members before their group, earlier siblings before
+// oN_m0 ... oN_m3, and core/tree_modifier.glsl as each of oN_d0 ... oN_d3 and oN_m0 ... oN_m3 (MAX_MODIFIERS
+// slots of each kind, an empty slot the identity: its hooks, oN_dj_DEFORM, oN_dj_POINT, oN_dj_DISTANCE and
+// oN_mj_DOMAIN, are that file's), so the slots apply in order, one line per chain. The nodes come callees first (members before their group, earlier siblings before
 // later ones), and the builder defines, under the node's prefix, what this file reads:
 //   oN_SHAPE, oN_FRACTAL or oN_GROUP      what the node is
-//   oN_DOMAIN_j                           it has domain operation j (applied in order, before the deformations)
-//   oN_DEFORM_j, and oN_DEFORM_j_POINT    it has deformation j, which moves the point (kind=point) or
-//     or oN_DEFORM_j_DISTANCE             changes the distance (kind=distance); applied in order
 //   oN_MEMBERS_DISTANCE, _RADIUS          a group with visible members: its last member's
 //                                         tree_node_joined_distance and tree_node_joined_radius
 //   oN_AFTER_DISTANCE, _RADIUS            a node after a sibling: that sibling's joined_distance, joined_radius
@@ -31,62 +30,19 @@ float tree_node_own_radius() {
 
 float tree_node_radius() {
     float r = tree_node_own_radius();
-#ifdef tree_node_DEFORM_0
-    r = tree_node_d0_bound(r);
-#endif
-#ifdef tree_node_DEFORM_1
-    r = tree_node_d1_bound(r);
-#endif
-#ifdef tree_node_DEFORM_2
-    r = tree_node_d2_bound(r);
-#endif
-#ifdef tree_node_DEFORM_3
-    r = tree_node_d3_bound(r);
-#endif
-#ifdef tree_node_DOMAIN_3
-    r = tree_node_m3_bound(r);
-#endif
-#ifdef tree_node_DOMAIN_2
-    r = tree_node_m2_bound(r);
-#endif
-#ifdef tree_node_DOMAIN_1
-    r = tree_node_m1_bound(r);
-#endif
-#ifdef tree_node_DOMAIN_0
-    r = tree_node_m0_bound(r);
-#endif
+    r = tree_node_d3_radius(tree_node_d2_radius(tree_node_d1_radius(tree_node_d0_radius(r))));
+    r = tree_node_m0_radius(tree_node_m1_radius(tree_node_m2_radius(tree_node_m3_radius(r))));
     return tree_node_bound(r);
 }
 
-// The node's distance at p (its parent's space); a leaf sets the material and the object id there.
+// The node's distance at p (its parent's space): the domain operations in order, then the point
+// deformations, the DE, the distance deformations; a leaf sets the material and the object id there.
 float tree_node_distance(vec3 p, inout Orbit orbit, inout Material material) {
     vec3 q = tree_node_local(p);
     float radius = tree_node_own_radius();
     float reach = radius < 0.0 ? quality_max_distance : radius; // where the deformations' steepness counts
-#ifdef tree_node_DOMAIN_0
-    q = tree_node_m0_domain(q);
-#endif
-#ifdef tree_node_DOMAIN_1
-    q = tree_node_m1_domain(q);
-#endif
-#ifdef tree_node_DOMAIN_2
-    q = tree_node_m2_domain(q);
-#endif
-#ifdef tree_node_DOMAIN_3
-    q = tree_node_m3_domain(q);
-#endif
-#ifdef tree_node_DEFORM_0_POINT
-    q = tree_node_d0_deform(q);
-#endif
-#ifdef tree_node_DEFORM_1_POINT
-    q = tree_node_d1_deform(q);
-#endif
-#ifdef tree_node_DEFORM_2_POINT
-    q = tree_node_d2_deform(q);
-#endif
-#ifdef tree_node_DEFORM_3_POINT
-    q = tree_node_d3_deform(q);
-#endif
+    q = tree_node_m3_point(tree_node_m2_point(tree_node_m1_point(tree_node_m0_point(q))));
+    q = tree_node_d3_point(tree_node_d2_point(tree_node_d1_point(tree_node_d0_point(q))));
 #ifdef tree_node_GROUP
 #ifdef tree_node_MEMBERS_DISTANCE
     float d = tree_node_MEMBERS_DISTANCE(q, orbit, material);
@@ -102,32 +58,10 @@ float tree_node_distance(vec3 p, inout Orbit orbit, inout Material material) {
     float d = tree_node_f_de(q);
 #endif
 #endif
-#ifdef tree_node_DEFORM_0_DISTANCE
-    d = tree_node_d0_displace(q, d);
-#endif
-#ifdef tree_node_DEFORM_1_DISTANCE
-    d = tree_node_d1_displace(q, d);
-#endif
-#ifdef tree_node_DEFORM_2_DISTANCE
-    d = tree_node_d2_displace(q, d);
-#endif
-#ifdef tree_node_DEFORM_3_DISTANCE
-    d = tree_node_d3_displace(q, d);
-#endif
+    d = tree_node_d3_distance(q, tree_node_d2_distance(q, tree_node_d1_distance(q, tree_node_d0_distance(q, d))));
     // the deformed DE is divided by how much steeper the deformations can make it, within the node's bound
-    float steepness = 1.0;
-#ifdef tree_node_DEFORM_0
-    steepness *= tree_node_d0_lipschitz(reach);
-#endif
-#ifdef tree_node_DEFORM_1
-    steepness *= tree_node_d1_lipschitz(reach);
-#endif
-#ifdef tree_node_DEFORM_2
-    steepness *= tree_node_d2_lipschitz(reach);
-#endif
-#ifdef tree_node_DEFORM_3
-    steepness *= tree_node_d3_lipschitz(reach);
-#endif
+    float steepness = tree_node_d3_steepness(reach, tree_node_d2_steepness(reach, tree_node_d1_steepness(reach,
+        tree_node_d0_steepness(reach, 1.0))));
     return d * tree_node_scale / steepness;
 }
 

@@ -4,6 +4,7 @@ Each visible node of the tree, numbered depth first, gets a prefix oN. Its files
 core/object.glsl as oN (transform and material uniforms), its shape or fractal as oN_f, its operator as
 oN_op, its deformations as oN_d0, oN_d1 ... and its domain operations as oN_m0, oN_m1 ... So two objects
 made from one file have their own uniforms, and a parameter is the uniform PREFIX_KEY. Then
+core/tree_modifier.glsl as each of oN_d0 ... and oN_m0 ... (every slot; an empty one is the identity) and
 core/tree_node.glsl as oN: the node's distance, its bound and its join with the siblings before it, and
 after every node core/tree_root.glsl: the scene's scene_de, scene_bound, scene_material and step factor.
 
@@ -22,6 +23,7 @@ from ..model.scene_objects import MAX_MODIFIERS, SceneObject
 FOLDERS = {"fractal": "fractals", "shape": "shapes"}
 SHARED_FILE = "core/scene_tree.glsl"  # what the joins share, once
 OBJECT_FILE = "core/object.glsl"      # a node's transform and material, per node
+MODIFIER_FILE = "core/tree_modifier.glsl"  # a deformation's or domain operation's slot, per slot of a node
 NODE_FILE = "core/tree_node.glsl"     # a node's distance, bound and join, per node
 ROOT_FILE = "core/tree_root.glsl"     # the scene, once, last
 
@@ -69,8 +71,10 @@ def _node_lines(prefix: str, node: tuple, members: list[str], earlier: str | Non
     lines.append(f"#define {prefix}_{kind.upper()}")
     for j, t in enumerate(deforms):
         moves = catalog.nodes("deform")[t].attrs.get("kind", "point")
-        lines += [f"#define {prefix}_DEFORM_{j}", f"#define {prefix}_DEFORM_{j}_{moves.upper()}"]
-    lines += [f"#define {prefix}_DOMAIN_{j}" for j in range(len(domains))]
+        lines += [f"#define {prefix}_d{j}_DEFORM", f"#define {prefix}_d{j}_{moves.upper()}"]
+    lines += [f"#define {prefix}_m{j}_DOMAIN" for j in range(len(domains))]
+    # every slot, used or not (an empty one is the identity), so core/tree_node.glsl applies all in order
+    lines += [f'#include "{MODIFIER_FILE}" as {prefix}_{slot}{j}' for slot in "dm" for j in range(MAX_MODIFIERS)]
     if members:
         lines += [f"#define {prefix}_MEMBERS_DISTANCE {members[-1]}_joined_distance",
                   f"#define {prefix}_MEMBERS_RADIUS {members[-1]}_joined_radius"]
