@@ -16,7 +16,7 @@ from fractalview.compose.shader_build import STAGE_FOLDER, STAGES, ShaderError, 
 from conftest import scene_of
 
 EFFECT_FILES = sorted((shaders_dir() / "effects").glob("*.glsl"))
-CORE_CALLERS = ("core/main.glsl", "core/march.glsl", "core/orbit.glsl", "core/lights.glsl")
+CORE_CALLERS = ("core/main.glsl", "core/march.glsl", "core/orbit.glsl", "core/lights.glsl", "core/light_link.glsl")
 EFFECTS_TEMPLATE = "core/stage_effects.glsl"  # declares and calls a stage's effects, spliced as STAGE_<STAGE>
 STAGE_FILES = tuple(f"{STAGE_FOLDER}/{stage}.glsl" for stage in STAGES)
 _HEADER = re.compile(r"^// @effect\b(.*)$", re.M)

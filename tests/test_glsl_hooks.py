@@ -84,12 +84,14 @@ def test_a_tree_of_objects_is_its_node_files_and_templates(monkeypatch):
 
 def _contract_names() -> set[str]:
     """Every name the core's files test with #ifdef/#ifndef, slot numbers as k and a node's prefix as oN
-    (a node's modifier slot, oN_dj or oN_mj, as oN_<slot>; the sections' option defines, QUALITY_..., are
+    (a node's modifier slot, oN_dj or oN_mj, as oN_<slot>; a hybrid's link, as hk; a light's, as lk; the sections' option defines, QUALITY_..., are
     described once, as <SECTION>_<OPTION>_<CHOICE>)."""
     names = set()
     for path in sorted((shaders_dir() / "core").rglob("*.glsl")):
         for name in re.findall(r"^#ifn?def (\w+)", path.read_text(), re.M):
-            name = name.replace("tree_node_", "oN_").replace("tree_modifier_", "oN_<slot>_")
+            for template, prefix in (("tree_node_", "oN_"), ("tree_modifier_", "oN_<slot>_"), ("hybrid_link_", "hk_"),
+                                     ("light_link_", "lk_")):
+                name = name.replace(template, prefix)
             name = re.sub(r"_\d+", "_k", name.replace("stage_effects_", "STAGE_<STAGE>_"))
             if re.match(r"STAGE_\S+_EFFECT_k$", name):
                 name = "STAGE_<STAGE>_EFFECT_k"
@@ -106,6 +108,6 @@ def test_the_contract_describes_every_hook():
     for stage in shader_build.STAGES:
         assert f"STAGE_{stage.upper()}(" in contract, stage
     for hook in ("SCENE_STEP_FACTOR", "TREE_STEPS", "TREE_OPERATORS_STEP_FACTOR", "oN_STEPS_BEFORE",
-                 "HYBRID_SLOT_k_STEP_FACTOR", "HYBRID_SLOTS"):
+                 "HYBRID_STEP_FACTOR", "HYBRID_SLOTS"):
         assert hook in contract, hook
     assert "STAGE_<STAGE>_PROTOTYPES" not in contract and "hybrid_slot.glsl as" not in contract

@@ -146,15 +146,17 @@ def test_each_slot_is_its_formula_file_under_its_own_prefix():
     lines = hybrid_build.source_lines(hybrid_build.structure(scene))
     assert all(line.startswith(("#include ", "#define ")) for line in lines)  # no GLSL written in Python
     assert '#include "fractals/mandelbox.glsl" as h3' in lines and "#define HYBRID_SLOTS 4" in lines
-    assert "#define HYBRID_SLOT_2(z, dr) h2_map(z, dr)" in lines
+    assert '#include "core/hybrid_link.glsl" as h2' in lines and "#define h2_AFTER_MAP h1_chain_map" in lines
     text = fragment_source(scene).text
+    assert "if (slot == h2_SLOT) h2_map(z, dr);" in text  # slot 2's map is called, from its link of the chain
     for power_or_scale in ("h0_power", "h1_scale", "h2_power", "h3_scale"):
         assert re.search(rf"uniform float {power_or_scale};", text)
     assert "hybrid_map(u_hybrid_schedule[m], z, dr)" in text  # the chain loop, from core/hybrid.glsl
 
 
 def test_the_longest_chain_compiles_and_agrees(renderer):
-    """core/hybrid.glsl has a hook for each of MAX_SLOTS slots."""
+    """A chain of MAX_SLOTS slots, each its link of core/hybrid_link.glsl, compiles and agrees with the
+    reference."""
     more = '[[hybrid.slots]]\nformula = "mandelbox"\n[[hybrid.slots]]\nformula = "mandelbulb"\n'
     text = CHAIN + more * ((hybrid_build.MAX_SLOTS - 4) // 2)
     scene = scene_from_toml(text, "long.toml")

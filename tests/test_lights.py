@@ -128,20 +128,20 @@ def test_a_scene_without_lights_compiles_the_program_it_did_before(name):
     added_and_removed = light_edits.remove_light(light_edits.add_light(scene, "point"), 0)
     assert fragment_source(added_and_removed).text == source.text
     assert not [f for f in source.composed.files if f.startswith("shaders/lights/") or f.endswith("/lights.glsl")]
-    assert not re.search(r"#define LIGHT|lights_shade|^float \w+_light_visibility\(", source.text, re.M)
+    assert not re.search(r"#define LIGHT|#define l\d_|lights_shade|_shade\(Hit|^float \w+_light_visibility\(", source.text, re.M)
     assert "STAGE_LIGHT_VISIBILITY(h.p" not in source.text  # the hook is defined, as every stage's, never called
 
 
 def test_the_number_of_lights_and_their_shadows_are_defines_their_values_uniforms():
     shadowed = {"soft_shadows": {"k": 16.0}}
     text = fragment_source(ground(lights=[point([1, 0, 1], shadows=True), point([0, 1, 1])], effects=shadowed)).text
-    assert "#define LIGHT_0_SHADOWS" in text and "#define LIGHT_1(" in text and "LIGHT_1_SHADOWS" not in text
-    assert "#define LIGHT_2(" not in text
+    assert "#define l0_SHADOWS" in text and "#define l1_AFTER l0_shade" in text and "l1_SHADOWS" not in text
+    assert "#define LIGHTS_SHADE l1_shade" in text and not re.search(r"\bl2_", text)
     no_shadows = fragment_source(ground(lights=[point([1, 0, 1])], effects=shadowed)).text
     assert "STAGE_LIGHT_VISIBILITY(h.p" not in no_shadows  # no shadow ray for a light without shadows
     # shadows asked for, but no shadow effect: as the sun, the light casts none, and none is compiled
     unshadowed = fragment_source(ground(lights=[point([1, 0, 1], shadows=True)])).text
-    assert "LIGHT_0_SHADOWS" not in unshadowed
+    assert "l0_SHADOWS" not in unshadowed
     moved = ground(lights=[point([-2.0, 0.5, 3.0], strength=50.0, colour=(1.0, 0.0, 0.0), shadows=True)],
                    effects=shadowed)
     still = ground(lights=[point([1, 0, 1], shadows=True)], effects=shadowed)

@@ -20,12 +20,12 @@
 //
 // The shader builder (src/fractalview/compose/hybrid_build.py) includes slot k's formula as
 // `fractals/NAME.glsl as hk` (a slot's range is no part of the program: core/hybrid_slot.glsl declares its
-// keys, and the schedule above is worked out from them), then defines the hooks this file calls, before
-// including it:
+// keys, and the schedule above is worked out from them), then the slot's link of the chain,
+// `core/hybrid_link.glsl as hk`, and defines the hooks this file calls, before including it:
 //   HYBRID_SLOTS                  the number of slots (at most 6)
-//   HYBRID_SLOT_k(z, dr)          slot k's step: hk_map(z, dr)
-//   HYBRID_SLOT_k_STEP_FACTOR     its formula's declared step factor: hk_step_factor
-// A slot the builder does not define takes no iteration and no part in the step factor.
+//   HYBRID_MAP                    the last slot's hk_chain_map(slot, z, dr): slot `slot`'s step
+//   HYBRID_STEP_FACTOR            the last slot's hk_chain_step_factor(): the smallest of the slots'
+// A slot the builder does not include takes no iteration and no part in the step factor.
 #define SCENE_GIVEN // scene_de, scene_bound and SCENE_STEP_FACTOR are this file's (core/distance.glsl)
 uniform int u_hybrid_schedule[64]; // the slot of each iteration (engine uniform: see above)
 uniform int hybrid_iterations;       // @param min=1 max=64 default=12 "Iterations of the chained orbit"
@@ -34,51 +34,17 @@ uniform float hybrid_bound;          // @param min=0.5 max=100 default=4 "Radius
 uniform float hybrid_step_factor;    // @param min=0.1 max=1 default=1 "Extra step factor for the hybrid, on top of the formulas' own"
 // @option de choices=log|linear default=log "DE form at escape: 0.5 r log r / dr (Mandelbulb-like) or r / dr (Mandelbox-like)"
 
-// One step of slot k's formula.
+// One step of slot k's formula (the last slot's chain, core/hybrid_link.glsl; no slot: none).
 void hybrid_map(int k, inout vec3 z, inout float dr) {
-#ifdef HYBRID_SLOT_0
-    if (k == 0) HYBRID_SLOT_0(z, dr);
-#endif
-#ifdef HYBRID_SLOT_1
-    if (k == 1) HYBRID_SLOT_1(z, dr);
-#endif
-#ifdef HYBRID_SLOT_2
-    if (k == 2) HYBRID_SLOT_2(z, dr);
-#endif
-#ifdef HYBRID_SLOT_3
-    if (k == 3) HYBRID_SLOT_3(z, dr);
-#endif
-#ifdef HYBRID_SLOT_4
-    if (k == 4) HYBRID_SLOT_4(z, dr);
-#endif
-#ifdef HYBRID_SLOT_5
-    if (k == 5) HYBRID_SLOT_5(z, dr);
+#ifdef HYBRID_MAP
+    HYBRID_MAP(k, z, dr);
 #endif
 }
 
 // The smallest of the formulas' declared step factors.
-float hybrid_formulas_step_factor() {
-    float factor = 1.0;
-#ifdef HYBRID_SLOT_0
-    factor = min(factor, HYBRID_SLOT_0_STEP_FACTOR);
+#ifndef HYBRID_STEP_FACTOR
+#define HYBRID_STEP_FACTOR() 1.0
 #endif
-#ifdef HYBRID_SLOT_1
-    factor = min(factor, HYBRID_SLOT_1_STEP_FACTOR);
-#endif
-#ifdef HYBRID_SLOT_2
-    factor = min(factor, HYBRID_SLOT_2_STEP_FACTOR);
-#endif
-#ifdef HYBRID_SLOT_3
-    factor = min(factor, HYBRID_SLOT_3_STEP_FACTOR);
-#endif
-#ifdef HYBRID_SLOT_4
-    factor = min(factor, HYBRID_SLOT_4_STEP_FACTOR);
-#endif
-#ifdef HYBRID_SLOT_5
-    factor = min(factor, HYBRID_SLOT_5_STEP_FACTOR);
-#endif
-    return factor;
-}
 
 // r and dr at escape (or after the last iteration); level: the set's log r as seen from there.
 float hybrid_distance(float r, float dr, float level) {
@@ -114,4 +80,4 @@ real scene_de(vec3r point, inout Orbit orbit) {
 
 float scene_bound() { return hybrid_bound; }
 
-#define SCENE_STEP_FACTOR (hybrid_formulas_step_factor() * hybrid_step_factor)
+#define SCENE_STEP_FACTOR (HYBRID_STEP_FACTOR() * hybrid_step_factor)

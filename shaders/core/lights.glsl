@@ -1,41 +1,13 @@
 // The lights besides the sun ([[lights]] of a scene: up to 3, light_build.MAX_LIGHTS). The shader builder
-// (src/fractalview/light_build.py) includes light k's kind file as `lights/KIND.glsl as lk`, then defines
-// the hooks this file reads, and includes it only for a scene with lights (LIGHTS):
-//   LIGHT_k(p, l, reach)   light k's radiance at p, l towards it, reach its distance: lk_light(p, l, reach)
-//   LIGHT_k_SHADOWS        light k casts shadows: its shadow rays are the light_visibility stage (the
-//                          scene's shadow effect), so without a shadow effect no light casts shadows
-// Each light is Blinn-Phong, as the sun is, on the surface's albedo and specular; a light only sees what
-// faces it, so shadow rays go only there. Their DE evaluations count as shadows (core/main.glsl).
-#include "core/stages/light_visibility.glsl"
-
-vec3 light_share(vec3 radiance, vec3 l, vec3 n, vec3 view, vec3 albedo, float specular_strength) {
-    vec2 lit = blinn_phong(n, l, view);
-    return radiance * (albedo * lit.x + specular_strength * lit.y);
-}
-
+// (src/fractalview/compose/light_build.py) includes, for a scene with lights (LIGHTS) only, light k's kind
+// file as `lights/KIND.glsl as lk` and its link, `core/light_link.glsl as lk` (its share, added to the
+// lights' before it), then this file, and defines the hook it reads:
+//   LIGHTS_SHADE    the last light's lk_shade: every light's share of a hit's colour
+// Their shadow rays' DE evaluations count as shadows (core/main.glsl).
 vec3 lights_shade(Hit h, vec3 n, vec3 view, vec3 albedo, float specular_strength) {
-    vec3 p = vec3(h.p), l, radiance, sum = vec3(0.0);
-    float reach;
-#ifdef LIGHT_0
-    radiance = LIGHT_0(p, l, reach);
-#ifdef LIGHT_0_SHADOWS
-    if (dot(n, l) > 0.0) radiance *= STAGE_LIGHT_VISIBILITY(h.p, n, l, h.t, real(reach));
+#ifdef LIGHTS_SHADE
+    return LIGHTS_SHADE(h, n, view, albedo, specular_strength);
+#else
+    return vec3(0.0);
 #endif
-    sum += light_share(radiance, l, n, view, albedo, specular_strength);
-#endif
-#ifdef LIGHT_1
-    radiance = LIGHT_1(p, l, reach);
-#ifdef LIGHT_1_SHADOWS
-    if (dot(n, l) > 0.0) radiance *= STAGE_LIGHT_VISIBILITY(h.p, n, l, h.t, real(reach));
-#endif
-    sum += light_share(radiance, l, n, view, albedo, specular_strength);
-#endif
-#ifdef LIGHT_2
-    radiance = LIGHT_2(p, l, reach);
-#ifdef LIGHT_2_SHADOWS
-    if (dot(n, l) > 0.0) radiance *= STAGE_LIGHT_VISIBILITY(h.p, n, l, h.t, real(reach));
-#endif
-    sum += light_share(radiance, l, n, view, albedo, specular_strength);
-#endif
-    return sum;
 }

@@ -6,7 +6,7 @@ float soft_shadows_visibility(vec3r p, vec3 n, vec3 l, real t) {
     return shadow_march(p, n, l, soft_shadows_k, t);
 }
 
-// A light's shadow rays (core/lights.glsl): a program without lights has none of this.
+// A light's shadow rays (core/light_link.glsl): a program without lights has none of this.
 #ifdef LIGHTS
 float soft_shadows_light_visibility(vec3r p, vec3 n, vec3 l, real t, real reach) {
     return shadow_march_to(p, n, l, soft_shadows_k, t, reach);

@@ -19,9 +19,10 @@ from typing import Any, Mapping
 from ..library import catalog
 from ..library.declarations import Unit
 
-MAX_SLOTS = 6  # the slots core/hybrid.glsl has hooks for
+MAX_SLOTS = 6  # the most slots a [hybrid] chains (the scene refuses more)
 SCHEDULE_LENGTH = 64  # u_hybrid_schedule's length: the most iterations a hybrid runs
 SLOT_FILE = "core/hybrid_slot.glsl"
+LINK_FILE = "core/hybrid_link.glsl"  # one slot's link of the chain, per slot
 CHAIN_FILE = "core/hybrid.glsl"
 
 def slot_unit() -> Unit:
@@ -47,11 +48,15 @@ def source_lines(formulas: tuple[str, ...]) -> list[str]:
     SCENE_STEP_FACTOR)."""
     lines = []
     for k, name in enumerate(formulas):
-        lines.append(f'#include "fractals/{name}.glsl" as h{k}')
+        lines += [f'#include "fractals/{name}.glsl" as h{k}', f"#define h{k}_SLOT {k}"]
+        if k:
+            lines += [f"#define h{k}_AFTER_MAP h{k - 1}_chain_map",
+                      f"#define h{k}_AFTER_STEP_FACTOR h{k - 1}_chain_step_factor"]
+        lines.append(f'#include "{LINK_FILE}" as h{k}')
     lines.append(f"#define HYBRID_SLOTS {len(formulas)}")
-    for k in range(len(formulas)):
-        lines += [f"#define HYBRID_SLOT_{k}(z, dr) h{k}_map(z, dr)",
-                  f"#define HYBRID_SLOT_{k}_STEP_FACTOR h{k}_step_factor"]
+    if formulas:
+        last = len(formulas) - 1
+        lines += [f"#define HYBRID_MAP h{last}_chain_map", f"#define HYBRID_STEP_FACTOR h{last}_chain_step_factor"]
     return lines + [f'#include "{CHAIN_FILE}"']
 
 

@@ -1,5 +1,5 @@
 """The lights of a scene as GLSL: each light's kind file spliced under the light's prefix, and the hooks
-core/lights.glsl reads (see its header and shaders/CONTRACT.md, "Lights").
+core/light_link.glsl and core/lights.glsl read (see their headers and shaders/CONTRACT.md, "Lights").
 
 Light k has the prefix lk: its kind is `#include "lights/KIND.glsl" as lk` (uniforms lk_position,
 lk_colour, ...; its radiance lk_light). What is compiled in is the structure alone, the kinds and which
@@ -16,6 +16,7 @@ from typing import Any
 from ..library import catalog
 
 SHADOW_STAGE = "light_visibility"
+LINK_FILE = "core/light_link.glsl"  # one light's share, added to the lights' before it, per light
 CORE_FILE = "core/lights.glsl"
 
 
@@ -34,17 +35,23 @@ def defines(lights: tuple[tuple[str, bool], ...]) -> dict[str, str | None]:
         return {}
     out: dict[str, str | None] = {"LIGHTS": None}
     for k, (_, shadows) in enumerate(lights):
-        out[f"LIGHT_{k}(p, l, reach)"] = f"l{k}_light(p, l, reach)"
+        if k:
+            out[f"l{k}_AFTER"] = f"l{k - 1}_shade"
         if shadows:
-            out[f"LIGHT_{k}_SHADOWS"] = None
+            out[f"l{k}_SHADOWS"] = None
+    out["LIGHTS_SHADE"] = f"l{len(lights) - 1}_shade"
     return out
 
 
 def includes(lights: tuple[tuple[str, bool], ...]) -> list[str]:
-    """The root source's lines for these lights: each light's kind file, then core/lights.glsl."""
+    """The root source's lines for these lights: each light's kind file and its link of the chain
+    (core/light_link.glsl), then core/lights.glsl."""
     if not lights:
         return []
-    return [f'#include "lights/{kind}.glsl" as l{k}' for k, (kind, _) in enumerate(lights)] + [f'#include "{CORE_FILE}"']
+    lines = []
+    for k, (kind, _) in enumerate(lights):
+        lines += [f'#include "lights/{kind}.glsl" as l{k}', f'#include "{LINK_FILE}" as l{k}']
+    return lines + [f'#include "{CORE_FILE}"']
 
 
 def uniforms(lights) -> dict[str, Any]:
