@@ -196,6 +196,28 @@ def test_interrupt_mid_write_leaves_nothing(tmp_path, monkeypatch, interrupt, ov
     assert path.read_bytes() == b"old" if overwrite else not os.path.lexists(path)
 
 
+@pytest.mark.parametrize("call", ["open", "close"])
+def test_an_interrupt_raised_as_the_temporary_is_made_leaves_nothing(tmp_path, monkeypatch, call):
+    """Python raises a pending Ctrl-C as a call returns: the open that made the temporary (write_atomically,
+    temporary_beside), or the close after it (temporary_beside), has done its work when the interrupt comes."""
+    real = getattr(os, call)
+
+    def done_then_interrupted(*args, **kwargs):
+        result = real(*args, **kwargs)
+        if call == "open":
+            real_close(result)
+        raise KeyboardInterrupt
+
+    real_close = os.close
+    monkeypatch.setattr(os, call, done_then_interrupted)
+    writers = [lambda path: write_atomically(path, b"data")] if call == "open" else []
+    writers.append(lambda path: files.temporary_beside(path).__enter__())
+    for write in writers:
+        with pytest.raises(KeyboardInterrupt):
+            write(tmp_path / "out.png")
+        assert list(tmp_path.iterdir()) == []
+
+
 def test_existing_messages(tmp_path):
     with pytest.raises(OutputError, match="is a folder, not a file name"):
         write_atomically(tmp_path, b"data")

@@ -61,8 +61,8 @@ def temporary_beside(path: str | os.PathLike, overwrite: bool = False) -> Iterat
     path = Path(path)
     folder = _checked_folder(path, overwrite)
     fd, tmp = _create_temporary(path, folder)
-    os.close(fd)
     try:
+        os.close(fd)  # in here: a signal is raised on the return of a call, this one's too
         yield tmp
         publish(tmp, path, overwrite)
     except BaseException as exc:
@@ -132,6 +132,9 @@ def _create_temporary(path: Path, folder: Path) -> tuple[int, Path]:
             continue  # another writer drew the same token: draw again
         except OSError as exc:
             raise OutputError(f"{shown_source(path)}: cannot write in {shown_source(folder)}: {exc.strerror}") from None
+        except BaseException:  # a Ctrl-C raised as the open returned: the file is made, and ours (our pid)
+            tmp.unlink(missing_ok=True)
+            raise
     raise OutputError(f"{shown_source(path)}: cannot write in {shown_source(folder)}: no free temporary name")
 
 
