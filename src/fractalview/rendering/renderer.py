@@ -21,7 +21,7 @@ from ..library import catalog
 from ..model import palettes
 from ..model.camera_frame import view_frame
 from ..model.scene import Scene
-from . import adaptive_aa, cone, lens
+from . import adaptive_aa, cone, held_signals, lens
 from .context import get_context
 from .frame import Frame
 
@@ -56,7 +56,8 @@ class Renderer:
         cached = self._programs.get(source.key)  # by content: a reload that changed no file compiles nothing
         if cached is None:
             try:
-                program = self.ctx.program(vertex_shader=vertex_source(), fragment_shader=source.text)
+                with held_signals.held():  # a stop mid-compile could crash llvmpipe: raised after it
+                    program = self.ctx.program(vertex_shader=vertex_source(), fragment_shader=source.text)
             except moderngl.Error as exc:
                 raise ShaderError(explain_compile_error(str(exc), source)) from None
             cached = (program, self.ctx.vertex_array(program, []))
