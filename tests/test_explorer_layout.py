@@ -123,6 +123,7 @@ def test_fit_cuts_text_to_the_width_with_an_ellipsis():
 
 def test_the_picture_lands_at_the_area_in_the_window(renderer):
     """present() puts the area's picture at its origin in a larger framebuffer and nothing elsewhere."""
+    from fractalview.explorer.gl_view import FADE_S
     from fractalview.explorer.viewer import Viewer
 
     ctx = renderer.ctx
@@ -134,6 +135,9 @@ def test_the_picture_lands_at_the_area_in_the_window(renderer):
         now += 0.05
         if not viewer.scheduler.busy:
             break
+    # the refined pixels' fade-in is on the real clock, and with a warm shader cache the view converges
+    # within it: the preview showed through. Past it:
+    viewer.view._epoch -= 10 * FADE_S
     viewer.view.present((40, 24), (10, 3))
     pixels = np.frombuffer(screen.read(components=3), np.uint8).reshape(24, 40, 3)[::-1]  # row 0 at the top
     expected = np.clip(viewer.view.read_accumulation() * 255 + 0.5, 0, 255)
