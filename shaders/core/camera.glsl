@@ -1,8 +1,15 @@
 // Camera rays and the pixel footprint that scales every epsilon.
 
-// Angle subtended by one pixel at unit distance (radians): epsilon(t) = k * t * pixel_angle().
+// Angle subtended by one pixel at unit distance (radians): how far apart the rays are.
 float pixel_angle() {
     return 2.0 * u_tan_half_fov / u_resolution.y;
+}
+
+// The same for a pixel of the picture that sets the epsilons, epsilon(t) = k * t * footprint_angle():
+// the image's own pixel, or, for a coarse preview, the pixel of the picture it previews, so that the
+// preview's rays hit where that picture's do (a sparse sampling of it, not a swollen surface).
+float footprint_angle() {
+    return 2.0 * u_tan_half_fov / u_footprint_height;
 }
 
 // The primary ray through a pixel position given in whole-image pixels (origin lower left).

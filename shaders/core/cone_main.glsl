@@ -36,7 +36,7 @@ float cone_slope() {
     float sine = sqrt(2.0) * half_side * pixel_angle();
     if (sine > 0.5) return -1.0;
     float cosine = sqrt(1.0 - sine * sine);
-    return (sine + quality_epsilon * pixel_angle()) / cosine;
+    return (sine + quality_epsilon * footprint_angle()) / cosine;
 }
 
 // How far along `axis` from `ro` the cone of `slope` is free of the surface; `evals` counts DE evaluations.

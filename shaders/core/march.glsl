@@ -49,7 +49,7 @@ Hit march(vec3r ro, vec3 rd) {
     real t_end = span.y - t0;
     vec3r origin = ro + vec3r(rd) * t0;
     real step_scale = real(quality_step_factor * SCENE_STEP_FACTOR);
-    real footprint = real(quality_epsilon * pixel_angle());
+    real footprint = real(quality_epsilon * footprint_angle());
     real omega = real(quality_relaxation);
     real previous_d = 0.0, step_length = 0.0;
     real t = 0.0;

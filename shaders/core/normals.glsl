@@ -1,7 +1,7 @@
 // Surface normal from the DE's gradient, with taps spaced by the pixel footprint (a filtered normal:
 // detail smaller than a pixel does not alias into sparkle). Chosen by [quality] normals.
 vec3 surface_normal(vec3r p, real t, vec3 rd) {
-    real e = max(real(quality_normal_epsilon * pixel_angle()) * t, float_resolution(p));
+    real e = max(real(quality_normal_epsilon * footprint_angle()) * t, float_resolution(p));
 #ifdef QUALITY_NORMALS_CENTRAL
     vec2r k = vec2r(e, 0.0);
     vec3r g = vec3r(de(p + k.xyy) - de(p - k.xyy),

@@ -3,7 +3,7 @@
 // The ray ends where the scene's march would (march_span: the bound, or max_distance where the scene is
 // unbounded, as a ground plane is) and, for a point light, at the light: `reach`, its distance.
 float shadow_march_to(vec3r p, vec3 n, vec3 l, float k, real t_surface, real reach) {
-    real eps = max(real(quality_shadow_epsilon * pixel_angle()) * t_surface, float_resolution(p));
+    real eps = max(real(quality_shadow_epsilon * footprint_angle()) * t_surface, float_resolution(p));
     vec3r origin = p + vec3r(n) * (2.0 * eps);
     vec2r span;
     if (!march_span(origin, l, span)) return 1.0;

@@ -31,7 +31,7 @@ vec3 reflections_after_shade(vec3 colour, Hit h, vec3 n, vec3 rd) {
     // hit would mirror the ray below the surface.
     vec3 r = reflect(rd, n);
     r = safe_normalize(r + n * max(0.0, 1e-3 - dot(r, n)), n);
-    real eps = max(real(quality_epsilon * pixel_angle()) * h.t, float_resolution(h.p));
+    real eps = max(real(quality_epsilon * footprint_angle()) * h.t, float_resolution(h.p));
     Hit bounce = march(h.p + vec3r(n) * (2.0 * eps), r);
     vec3 seen;
     if (bounce.hit) {

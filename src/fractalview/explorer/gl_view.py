@@ -129,7 +129,7 @@ class GLView:
 
     def draw(self, pair, scene: Scene, image: tuple[int, int], region: tuple[int, int, int, int],
              fbo: moderngl.Framebuffer, at: tuple[int, int], jitter=(0.0, 0.0), blend: bool = False,
-             lens_sample=(0.0, 0.0)) -> None:
+             lens_sample=(0.0, 0.0), footprint_height: int | None = None) -> None:
         """Draw `region` (y from the top) of an image of size `image`, its lower-left corner landing
         at pixel `at` of `fbo`, added to what is there when `blend`. A program compiled to read the cone
         pre-pass (Programs asks for it where the scene has [quality] cone) gets it drawn first, unblended,
@@ -139,7 +139,7 @@ class GLView:
         x, y, w, h = region
         if program.get("u_cone_start", None) is not None:  # compiled to read a pre-pass: it gets one
             self.renderer.cone_pass(scene, width, height, (x, height - y - h), (w, h), program)
-        self.renderer.set_uniforms(program, scene, width, height)
+        self.renderer.set_uniforms(program, scene, width, height, footprint_height)
         fbo.use()
         self.ctx.viewport = (at[0], at[1], w, h)
         program["u_tile_origin"].value = (float(x - at[0]), float(height - y - h - at[1]))
@@ -163,7 +163,9 @@ class GLView:
         """Carry out one scheduler job."""
         self.ctx.disable(moderngl.BLEND)
         if job.kind == "preview":
-            self.draw(pair, scene, job.image, job.region, self.preview_fbo, (0, 0))
+            # marched at the area's own pixel footprint: a sparse sampling of the refined picture, whose
+            # surfaces it shows where they are (at its coarse pixels' footprint they swelled)
+            self.draw(pair, scene, job.image, job.region, self.preview_fbo, (0, 0), footprint_height=self.size[1])
             self.preview_size = job.image
             if not self._accum_empty:  # what was accumulated belongs to another view
                 self.discard_accumulation()

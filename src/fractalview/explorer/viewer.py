@@ -119,14 +119,15 @@ class Viewer:
                 and size == self.view.size)
 
     def draft(self, scene: Scene) -> Scene:
-        """The scene as previews draw it while moving: with the draft quality preset, when that keeps
-        the same program (a preset that changed a compile-time option would cost a compile mid-move)."""
+        """The scene as previews draw it while moving: with the draft quality preset but the scene's own
+        epsilon (its hit threshold: 4 footprints would swell every surface), when that keeps the same
+        program (a preset that changed a compile-time option would cost a compile mid-move)."""
         if self._draft_of is not None and self._draft_of[0] is scene:
             return self._draft_of[1]
         draft = scene
         if DRAFT in presets():
-            try:
-                candidate = with_preset(scene, DRAFT)
+            try:  # the hit threshold stays the scene's: the preview's surfaces are where the picture's are
+                candidate = with_preset(scene, DRAFT).edited("quality", "epsilon", scene.quality["epsilon"])
             except SceneError:
                 candidate = scene
             if structural_defines(candidate) == structural_defines(scene) and \

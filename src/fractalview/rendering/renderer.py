@@ -65,10 +65,14 @@ class Renderer:
             self.compilations += 1
         return cached
 
-    def set_uniforms(self, program: moderngl.Program, scene: Scene, width: int, height: int) -> None:
+    def set_uniforms(self, program: moderngl.Program, scene: Scene, width: int, height: int,
+                     footprint_height: int | None = None) -> None:
+        """footprint_height: the height of the picture whose pixels size the epsilons, where that is not
+        this width x height image (a coarse preview of a finer picture: that picture's)."""
         values = _camera_uniforms(scene.camera)
         values.update(lens.uniforms(scene.camera), **palettes.uniforms(scene.colouring["palette"]))
         values["u_resolution"] = (float(width), float(height))
+        values["u_footprint_height"] = float(footprint_height or height)
         units = [] if scene.objects else [(catalog.fractals()[scene.fractal], scene.params)]
         if scene.objects:
             values.update(tree_build.uniforms(scene.objects, scene.colouring, scene.lighting))
@@ -101,7 +105,7 @@ class Renderer:
     def draw(self, scene: Scene, width: int, height: int, region: tuple[int, int, int, int],
              target: moderngl.Framebuffer, jitter: tuple[float, float] = (0.0, 0.0),
              entry: str = "core/main.glsl", mask: moderngl.Texture | None = None,
-             lens_sample: tuple[float, float] = (0.0, 0.0)) -> None:
+             lens_sample: tuple[float, float] = (0.0, 0.0), footprint_height: int | None = None) -> None:
         """Draw region (x, y, w, h) of the whole width x height image, y counted from the top,
         into the lower-left corner of `target`. A scene with [quality] cone gets the cone pre-pass first
         (for this region's blocks; drawn once for the samples of one region). mask: a w x h texture, 0
@@ -114,7 +118,7 @@ class Renderer:
         origin = (x, height - y - h)  # GL counts from the lower left
         if k:
             self.cone_pass(scene, width, height, origin, (w, h), program)
-        self.set_uniforms(program, scene, width, height)
+        self.set_uniforms(program, scene, width, height, footprint_height)
         program["u_tile_origin"].value = (float(origin[0]), float(origin[1]))
         jitter_uniform = program.get("u_jitter", None)
         if jitter_uniform is not None:
@@ -132,7 +136,8 @@ class Renderer:
     def render(self, scene: Scene, width: int, height: int, tile: int = DEFAULT_TILE,
                progress: ProgressCallback | None = None,
                sample_scene: Callable[[int], Scene] | None = None,
-               region: tuple[int, int, int, int] | None = None, aovs: bool = True, linear: bool = False) -> Frame:
+               region: tuple[int, int, int, int] | None = None, aovs: bool = True, linear: bool = False,
+               footprint_height: int | None = None) -> Frame:
         """scene.quality["aa"] jittered samples per pixel, averaged. sample_scene(k), when given, is the
         scene sample k draws (motion blur: animation.sample_scenes); each must compile to scene's program,
         as the scenes of one animation do (keys drive uniforms only). region (x, y, w, h; y from the top):
@@ -140,7 +145,9 @@ class Renderer:
         there, since a pixel's ray depends on its place alone (the farm's poster tiles). aovs=False: the
         colour alone (the AOVs None), a quarter of the read-back and of the arrays to fill. linear=True:
         also Frame.linear (averaged as the colour is) and, with aovs, Frame.occlusion and .object_id, from
-        two more outputs that other renders neither attach nor read (EXR files)."""
+        two more outputs that other renders neither attach nor read (EXR files). footprint_height: the
+        height of the finer picture this one is a coarse preview of, whose pixels then size the epsilons
+        (set_uniforms), so that its rays hit where that picture's do."""
         if width < 1 or height < 1:
             raise ValueError(f"image size must be at least 1x1, got {width}x{height}")
         rx, ry, rw, rh = region if region is not None else (0, 0, width, height)
@@ -169,7 +176,7 @@ class Renderer:
             linear_stats = adaptive_aa.PixelStats(h, w) if refine and linear else None
             for sample in range(samples):
                 self.draw(scenes[sample], width, height, (x, y, w, h), target, _jitter(sample),
-                          lens_sample=lens.sample(sample))
+                          lens_sample=lens.sample(sample), footprint_height=footprint_height)
                 outputs = {i: _read(target, i, w, h) for i in reads}
                 if stats is not None:
                     stats.add(outputs[0][..., :3])
