@@ -24,7 +24,9 @@ def test_the_text_reads_back_as_the_data(data):
     assert tomllib.loads(toml_text.dumps(data)) == data
 
 
-@given(st.dictionaries(keys, st.text(max_size=30), max_size=3))
+# tomli_w writes a multi-line string's "\r\n" as its line break, which reads back as "\n" (as TOML lets a
+# parser do); what is written so, formulas' sources, is read from files with universal newlines
+@given(st.dictionaries(keys, st.text(alphabet=st.characters(blacklist_characters="\r"), max_size=30), max_size=3))
 def test_multiline_strings_read_back_too(data):
     assert tomllib.loads(toml_text.dumps({"f": data}, multiline_strings=True)) == {"f": data}
 
