@@ -23,37 +23,13 @@ import time
 import moderngl
 import numpy as np
 
+from ..compose.shader_build import vertex_source
+from ..library import catalog
 from ..model.scene import Scene
 from ..rendering.renderer import Renderer
 from .progressive import Job
 
-_VERTEX = """#version 330 core
-void main() {
-    vec2 corner = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
-    gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
-}
-"""
-
-_PRESENT = """#version 330 core
-uniform sampler2D u_accum;
-uniform sampler2D u_preview;
-uniform vec2 u_size;          // the fractal area, in pixels
-uniform ivec2 u_origin;       // the area's lower-left corner in the display
-uniform vec2 u_preview_size;  // the part of the preview texture that holds the latest preview
-uniform bool u_accumulating;  // false while moving: the accumulation is empty
-uniform sampler2D u_drawn_at;
-uniform float u_now;          // seconds, on the clock of drawn_at
-uniform float u_fade;         // FADE_S
-out vec4 colour;
-void main() {
-    vec2 at = gl_FragCoord.xy - vec2(u_origin);
-    vec2 p = clamp(at / u_size * u_preview_size, vec2(0.5), u_preview_size - 0.5);
-    vec3 preview = texture(u_preview, p / u_size).rgb;
-    vec4 a = u_accumulating ? texelFetch(u_accum, ivec2(at), 0) : vec4(0.0);
-    float shown = a.a > 0.0 ? clamp((u_now - texelFetch(u_drawn_at, ivec2(at), 0).r) / u_fade, 0.0, 1.0) : 0.0;
-    colour = vec4(mix(preview, a.rgb / max(a.a, 1.0), shown), 1.0);
-}
-"""
+PRESENT_FILE = "explorer/present.frag"  # the picture on the window, from the accumulation and the preview
 
 FADE_S = 0.25  # from the preview to the first refined pass: long enough to see no pop, short enough to wait for
 
@@ -67,7 +43,7 @@ class GLView:
         self._epoch, self._clock = clock(), clock  # drawn_at holds seconds since the epoch: float32 keeps ms
         self._fading: list[tuple[tuple[int, int, int, int], float]] = []  # (x0, y0, x1, y1), drawn at
         self.screen = screen if screen is not None else ctx.screen
-        self._present = ctx.program(vertex_shader=_VERTEX, fragment_shader=_PRESENT)
+        self._present = ctx.program(vertex_shader=vertex_source(), fragment_shader=catalog.read_shader(PRESENT_FILE))
         self._present_vao = ctx.vertex_array(self._present, [])
         self.size = (0, 0)
         self.preview_size = (1, 1)
