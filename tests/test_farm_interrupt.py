@@ -98,8 +98,10 @@ def test_a_farm_render_stopped_says_one_line_and_keeps_its_bands(tmp_path, signu
 @pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM], ids=["ctrl-c", "sigterm"])
 def test_a_farm_animation_stopped_says_one_line_and_keeps_its_frames(tmp_path, signum):
     folder = tmp_path / "frames"
+    # 480 frames at 96x54: at 32x18 a loaded machine had rendered them all before the stop came, which
+    # then fell in the cluster's close, where a Ctrl-C is ignored so as not to cut it short
     child = start([sys.executable, "-m", "fractalview", "animate", str(ORBIT), "-o", f"{folder}/",
-                   "--size", "32x18", "--workers", "2"], tmp_path)
+                   "--size", "96x54", "--workers", "2"], tmp_path)
     wait_for(lambda: len(list(folder.glob("frame_*.png"))) >= 2, child)
     processes = workers_of(child)
     stderr = stop(child, signum)
