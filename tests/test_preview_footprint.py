@@ -1,7 +1,7 @@
 """A coarse preview marches at the pixel footprint of the picture it previews (Renderer.render's
 footprint_height, the explorer's preview jobs): its rays hit where that picture's do, so that it is a
 sparse sampling of the true picture rather than a swollen one. Measured at 320x180 with previews of a
-quarter of the side (docs/explorer-bench.md has the figures); here at 192x108 and 48x27."""
+quarter of the side (docs/explorer.md, "Staying responsive", has the figures); here at 192x108 and 48x27."""
 
 from __future__ import annotations
 
