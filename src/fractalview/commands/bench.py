@@ -57,11 +57,10 @@ def _run_benchmark(args) -> int:
     from ..model.scene import SceneError
 
     if args.which == "explorer":
-        from ..bench import explorer
+        from ..bench import explorer, explorer_idle
 
         status = explorer.run(args.out, *(args.size or (1280, 720)), runs=args.runs or 1, scenes=args.scene)
-        from ..bench import explorer_idle
-        return max(status, explorer_idle.run(args.out))
+        return max(status, explorer_idle.run(args.out))  # the idle report too: both are the explorer's
     if args.which == "idle":
         from ..bench import explorer_idle
 
