@@ -236,8 +236,16 @@ def test_save_open_switch_fractal_and_a_large_screenshot(explorers, tmp_path):
     wait_for(lambda: "params.scale" in app.ui()["widgets"] and "params.power" not in app.ui()["widgets"], 30,
              "the panel to show the new fractal's parameters")
 
-    # open the saved scene by dropping it on the window
+    # open the saved scene by dropping it on the window: the switch is unsaved, so it asks first, as
+    # quitting does; Cancel keeps the menger, Open opens
     app.x.drop_files(app.window, [saved])
+    wait_for(lambda: app.ui()["asking"] == "open" and "confirm.open" in app.ui()["widgets"], 30,
+             "the question before the unsaved switch is lost")
+    app.click(*centre(app.widget("confirm.cancel")))
+    app.wait(lambda: app.ui()["asking"] is None and "confirm.open" not in app.ui()["widgets"], 30, "Cancel")
+    assert app.ui()["scene"] == menger
+    app.x.drop_files(app.window, [saved])
+    app.click(*centre(app.widget("confirm.open")))
     assert app.steady_scene(menger, "the dropped scene to open") == opened
 
     # a screenshot twice the window's size, rendered in tiles over frames

@@ -9,6 +9,7 @@ import itertools
 import glfw
 import pytest
 
+from fractalview.explorer import intents as do
 from fractalview.explorer import key_bindings
 from fractalview.explorer.key_bindings import BINDINGS, SECTIONS, binding_for, markdown
 from conftest import ROOT
@@ -45,38 +46,37 @@ def test_every_action_has_help_and_a_section():
             assert before.help and before.section == binding.section and binding.label.split()[-1] in before.label
 
 
-class FakeApp:
+class FakeState:  # what the bindings read of state.ExplorerState
     class controller:
         mode = "fly"
 
     class timeline:
         playing = recording = False
 
-    class panel:
-        class fields:
-            save_path, overwrite, scale = "x.toml", False, 3
+    class fields:
+        save_path, overwrite, scale = "x.toml", False, 3
 
 
 @pytest.mark.parametrize("key, ctrl, shift, intent", [
-    (glfw.KEY_S, True, False, ("save", "x.toml", False)),
-    (glfw.KEY_Q, True, False, ("quit",)),
-    (glfw.KEY_Z, True, False, ("undo",)),
-    (glfw.KEY_Z, True, True, ("redo",)),
-    (glfw.KEY_Y, True, True, ("redo",)),
-    (glfw.KEY_P, False, False, ("screenshot", 3)),  # the size chosen in the panel, as the button takes
-    (glfw.KEY_F12, False, True, ("screenshot", 3)),
-    (glfw.KEY_H, False, False, ("help",)),
-    (glfw.KEY_SLASH, False, True, ("help",)),  # ?
-    (glfw.KEY_BACKSPACE, False, False, ("back_out",)),
-    (glfw.KEY_7, False, False, ("goto_number", 7)),
-    (glfw.KEY_I, False, True, ("timeline", "delete_key")),
-    (glfw.KEY_I, False, False, ("timeline", "set_key")),
-    (glfw.KEY_O, False, False, ("mode", "orbit")),
-    (glfw.KEY_KP_SUBTRACT, False, False, ("speed_step", -1)),
+    (glfw.KEY_S, True, False, do.Save("x.toml", False)),
+    (glfw.KEY_Q, True, False, do.Quit()),
+    (glfw.KEY_Z, True, False, do.Undo()),
+    (glfw.KEY_Z, True, True, do.Redo()),
+    (glfw.KEY_Y, True, True, do.Redo()),
+    (glfw.KEY_P, False, False, do.Screenshot(3)),  # the size chosen in the panel, as the button takes
+    (glfw.KEY_F12, False, True, do.Screenshot(3)),
+    (glfw.KEY_H, False, False, do.ToggleHelp()),
+    (glfw.KEY_SLASH, False, True, do.ToggleHelp()),  # ?
+    (glfw.KEY_BACKSPACE, False, False, do.BackOut()),
+    (glfw.KEY_7, False, False, do.GoToNumber(7)),
+    (glfw.KEY_I, False, True, do.DeleteKey()),
+    (glfw.KEY_I, False, False, do.SetKey()),
+    (glfw.KEY_O, False, False, do.SetCameraMode("orbit")),
+    (glfw.KEY_KP_SUBTRACT, False, False, do.SpeedStep(-1)),
 ])
 def test_a_press_goes_through_the_table(key, ctrl, shift, intent):
     binding = binding_for(key, ctrl, shift)
-    assert binding is not None and binding.intent(FakeApp, key) == intent
+    assert binding is not None and binding.intent(FakeState, key) == intent
 
 
 def test_ctrl_must_match_and_movement_is_not_a_press():

@@ -1,5 +1,5 @@
-"""The explorer's safety nets without a window: the questions asked before quitting with unsaved
-changes or saving over a file (explorer/confirm.py), the flight history that backs out of the solid
+"""The explorer's safety nets without a window: the questions asked before quitting or opening with
+unsaved changes or saving over a file (explorer/confirm.py), the flight history that backs out of the solid
 (explorer/flight_history.py), bookmarks of the whole scene and the older ones of the camera only, and
 the distance at the camera beyond a fractal's bounding sphere (explorer/surface.py)."""
 
@@ -12,6 +12,8 @@ from fractalview.explorer import bookmarks as bookmarks_module
 from fractalview.explorer.confirm import (
     CANCEL,
     DISCARD,
+    OPEN,
+    OPEN_ANYWAY,
     OVERWRITE,
     QUIT,
     REPLACE,
@@ -33,7 +35,7 @@ def test_quit_with_nothing_unsaved_goes_at_once():
     assert confirm.quit([]) == ("exit",) and confirm.pending is None
 
 
-@pytest.mark.parametrize("choice, outcome", [(DISCARD, ("exit",)), (SAVE, ("save_then_quit",)), (CANCEL, None)])
+@pytest.mark.parametrize("choice, outcome", [(DISCARD, ("exit",)), (SAVE, ("save_then", ("exit",))), (CANCEL, None)])
 def test_quit_with_unsaved_changes_asks(choice, outcome):
     confirm = Confirmations()
     assert confirm.quit(["parameters", "camera"]) is None
@@ -45,21 +47,32 @@ def test_quit_with_unsaved_changes_asks(choice, outcome):
 
 def test_saving_onto_a_file_asks_before_overwriting():
     confirm = Confirmations()
-    assert confirm.save("new.toml", exists=False) == ("write", "new.toml", False, False)
-    assert confirm.save("old.toml", exists=True, overwrite=True) == ("write", "old.toml", True, False)  # ticked
+    assert confirm.save("new.toml", exists=False) == ("write", "new.toml", False, None)
+    assert confirm.save("old.toml", exists=True, overwrite=True) == ("write", "old.toml", True, None)  # ticked
     assert confirm.save("old.toml", exists=True) is None
     assert confirm.pending.kind == OVERWRITE and confirm.pending.title == "Overwrite?"
     assert confirm.answer(CANCEL) is None and confirm.pending is None
     confirm.save("old.toml", exists=True)
-    assert confirm.answer(REPLACE) == ("write", "old.toml", True, False)
+    assert confirm.answer(REPLACE) == ("write", "old.toml", True, None)
 
 
 def test_save_on_the_way_out_asks_too_and_quits_once_written():
     confirm = Confirmations()
     confirm.quit(["camera"])
-    assert confirm.answer(SAVE) == ("save_then_quit",)
-    assert confirm.save("old.toml", exists=True, then_quit=True) is None
-    assert confirm.answer(REPLACE) == ("write", "old.toml", True, True)
+    assert confirm.answer(SAVE) == ("save_then", ("exit",))
+    assert confirm.save("old.toml", exists=True, then=("exit",)) is None
+    assert confirm.answer(REPLACE) == ("write", "old.toml", True, ("exit",))
+
+
+@pytest.mark.parametrize("choice, outcome", [(OPEN_ANYWAY, ("open", "b.toml", False, True)),
+                                             (SAVE, ("save_then", ("open", "b.toml", False, True))), (CANCEL, None)])
+def test_opening_over_unsaved_changes_asks_as_quitting_does(choice, outcome):
+    confirm = Confirmations()
+    confirm.open("b.toml", ["parameters"])
+    question = confirm.pending
+    assert question.kind == OPEN and question.choices == (SAVE, OPEN_ANYWAY, CANCEL)
+    assert "parameters" in question.text and "b.toml" in question.text
+    assert confirm.answer(choice) == outcome and confirm.pending is None
 
 
 def test_an_answer_with_no_question_or_a_stray_choice_does_nothing():

@@ -207,7 +207,7 @@ def test_a_gesture_starting_before_the_quiet_makes_the_edit_before_it_a_step():
     assert stack.undo() == 1 and stack.undo() == 0  # the flight, then the key
 
 
-def test_an_edit_that_stood_while_something_was_held_is_a_step_when_it_gives_way():
+def test_an_edit_before_a_gesture_is_a_step_of_its_own():
     stack = UndoStack(0)
     stack.settle(1, 0.0, busy=False)  # a key set (I)
     for t in (0.1, 0.5, 1.5):
@@ -217,11 +217,14 @@ def test_an_edit_that_stood_while_something_was_held_is_a_step_when_it_gives_way
     assert stack.undo() == 1 and stack.undo() == 0
 
 
-def test_a_gesture_that_changes_nothing_yet_leaves_the_edit_pending():
+def test_a_drag_with_a_pause_in_the_middle_is_one_step():
     stack = UndoStack(0)
-    stack.settle(1, 0.0, busy=False)
-    stack.settle(1, 0.1, busy=True)  # a key held that moves nothing (yet)
-    assert stack.current == 0 and stack.settle(1, 0.5, busy=False)
+    t = 0.0
+    for value in (1, 2, 3, 3, 3, 3, 3, 3, 4, 5):  # held still for 1.5 s halfway, the button down
+        t += 0.25
+        assert not stack.settle(value, t, busy=True)
+    assert stack.settle(5, t + 0.5, busy=False)
+    assert stack.undo() == 0 and stack.undo() is None
 
 
 def test_history_is_bounded():

@@ -213,7 +213,7 @@ def test_arbitrary_bytes_are_a_scene_or_one_line(tmp_path_factory, raw, prefix):
 @given(text=st.text(max_size=200) | st.sampled_from(["\x00", "~nosuchuser/a.toml", "/dev/null", "/", "."]))
 def test_a_typed_or_dropped_path_is_a_scene_or_one_line(text):
     """What the explorer's open field and a file dropped on its window hand to the loader."""
-    from fractalview.explorer.actions import user_path
+    from fractalview.explorer.state import user_path
 
     loaded_or_refused(lambda: fractalview.load_scene(user_path(text)))
 

@@ -1,8 +1,11 @@
 """The interactive explorer: `fractalview [SCENE]` opens a window with a panel and the fractal beside it.
 
-    app.py                the window and the main loop
-    actions.py            shortcuts, panel intents, camera moves, open / save / screenshot / reload
-    input.py              keys and mouse from GLFW, shared with imgui
+    app.py                the window, the context and the sleep/wake loop; it decides nothing itself
+    intents.py            what the user can ask for, one frozen dataclass per kind
+    state.py              the document and view state: scene, saved scene, history, timeline, jobs, tuning
+    reducer.py            apply(state, intent, world): the one place the state changes (no GLFW, no GL)
+    view_report.py        what the window and the viewer report in a frame, for the panel to show
+    input.py              keys and mouse from GLFW, shared with imgui, and the intents they ask for
     camera_controller.py  fly and orbit maths (no GL)
     surface.py            distance to the surface from the float64 reference DE
     progressive.py        what to draw each frame within the budget (no GL)
@@ -12,7 +15,7 @@
     status_bar.py         the status bar under the fractal: what it says (no imgui) and drawing it
     popups.py             Escape and outside clicks close dropdowns without losing the click
     programs.py           programs per scene structure, the last good one kept on a compile error
-    panel.py, widgets.py  the imgui panel, generated from the shader declarations
+    panel.py, widgets.py  the imgui panel, generated from the shader declarations: state in, intents out
     edits.py, undo.py     editing the Scene, and undo / redo over Scenes
     screenshots.py        PNGs with the scene embedded, rendered over frames
     effect_costs.py       timing each enabled effect

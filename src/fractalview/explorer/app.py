@@ -1,12 +1,13 @@
 """The window and its main loop: GLFW window, moderngl on its context, the imgui panel over the
-fractal. Each frame: gather input, move the camera, draw the panel (which returns intents), apply them
-to the Scene, draw what the progressive scheduler asks for within the frame budget, present, swap."""
+fractal, and the loop that sleeps while nothing changes. Each frame: the input and the panel say what
+the user asks for as intents (intents.py), reducer.py applies them to the explorer's state (state.py),
+and the viewer draws what the progressive scheduler asks for within the frame budget; present, swap.
+Nothing here decides what an intent does."""
 
 from __future__ import annotations
 
 import functools
 import json
-import math
 import os
 import signal
 import time
@@ -24,76 +25,45 @@ from imgui_bundle.python_backends.glfw_backend import GlfwRenderer  # noqa: E402
 from ..model.scene import Scene  # noqa: E402
 from ..rendering.context import ContextError  # noqa: E402
 from ..rendering.renderer import Renderer  # noqa: E402
-from . import (  # noqa: E402  # noqa: E402
+from . import (  # noqa: E402
     back_out_prompt,
     confirm_dialog,
-    gamepad,  # noqa: E402
+    gamepad,
     help_overlay,
     hot_reload,
+    input,
     popups,
-    screenshots,
+    reducer,
     status_bar,
     wake,
 )
-from .actions import Actions, save_path  # noqa: E402
-from .bookmarks import Bookmarks  # noqa: E402
-from .camera_controller import CameraController  # noqa: E402
-from .confirm import Confirmations  # noqa: E402
-from .file_render import FileRender  # noqa: E402
-from .flight_history import FlightHistory  # noqa: E402
+from . import intents as do  # noqa: E402
 from .input import Input, with_pad  # noqa: E402
 from .layout import arrange, viewport  # noqa: E402
 from .panel import Panel  # noqa: E402
-from .recent_files import RecentFiles  # noqa: E402
 from .settings import Settings  # noqa: E402
-from .surface import closest_approach, distance_function  # noqa: E402
-from .timeline import Timeline  # noqa: E402
-from .undo import UndoStack  # noqa: E402
+from .state import ExplorerState  # noqa: E402
+from .surface import distance_function  # noqa: E402
+from .view_report import ViewReport  # noqa: E402
 from .viewer import Stats, Viewer  # noqa: E402
 
 
-class App(Actions):
+class App:
     def __init__(self, scene: Scene, source: str | None, settings: Settings):
         self.settings = settings
-        self.scene = scene
-        self.home_camera = dict(scene.camera)
-        self.source = source
-        self.message = ""
-        self.load_problem = ""
-        self.reload_problem = ""
-        self.last_screenshot = ""
-        self.screenshot: screenshots.ScreenshotJob | None = None
-        self.file_render: FileRender | None = None  # a render to file under way (the Files section's)
-        self.last_render = ""
-        self.still_samples = settings.samples
-        self.quit = False
-        self.confirm = Confirmations()  # quitting with unsaved changes, saving over a file
-        self.saved_scene = scene  # as last opened or saved: what "unsaved changes" are measured against
-        self.help_shown = False
-        self.flight = FlightHistory()  # where the camera was outside, for Backspace
-        self.inside_solid = False
-        self.undo = UndoStack(scene)
-        self.timeline = Timeline()  # the time drawn, for a scene with an [animation] table
-        self.frame_budget_s = settings.budget_s  # for the whole frame; the fractal gets what is left
-        self.bookmarks = Bookmarks(settings.bookmarks)
-        self.recent = RecentFiles(settings.recent)  # what the scene browser lists under Recent files
-        if source:
-            self.recent.add(source)
+        self.state = ExplorerState.opening(scene, source, settings, self._distance)
         self.stats = Stats()
-        self.panel = Panel()
-        self.panel.fields.save_path = save_path(scene, source)
         self.layout = arrange(settings.window, None, False, 0.0)  # each frame's from the window (layout.py)
         self.status_text: status_bar.StatusText | None = None
         self._compile_shown = False  # this frame said "compiling": the next one compiles
         self._distance_for = None
-        self._distance_scene = None
-        self.controller = CameraController(self._distance)
-        self.camera_distance = math.nan
+        self._title = ""
         self._frames_drawn = 0
         self._sleeping = False  # the loop waits for events and draws nothing (_asleep)
         self._woken = False  # something wants a frame drawn: the window was uncovered, a file changed
         self._changed_files: list[Path] = []  # seen by the hot reload while asleep, for the next frame
         self._open_window()
+        self.panel = Panel(self.ctx)
         self.watcher = hot_reload.ShaderWatcher()
 
     # --- setting up and tearing down ------------------------------------------------------------------
@@ -106,7 +76,8 @@ class App(Actions):
         glfw.window_hint(glfw.CONTEXT_VERSION_MINOR, 3)
         glfw.window_hint(glfw.OPENGL_PROFILE, glfw.OPENGL_CORE_PROFILE)
         glfw.window_hint(glfw.OPENGL_FORWARD_COMPAT, True)
-        self.window = glfw.create_window(*self.settings.window, self._title(), None, None)
+        self._title = self.state.title
+        self.window = glfw.create_window(*self.settings.window, self._title, None, None)
         if not self.window:
             problem = _glfw_error()
             glfw.terminate()
@@ -129,16 +100,13 @@ class App(Actions):
         self._woken = True
 
     def close(self) -> None:
-        if self.file_render is not None:  # asked about on the way out (Actions: quit)
-            self.file_render.cancel()
+        if self.state.jobs.file_render is not None:  # asked about on the way out (reducer: Quit)
+            self.state.jobs.file_render.cancel()
         self.ctx.screen.use()
         self.backend.shutdown()
         imgui.destroy_context()
         glfw.destroy_window(self.window)
         glfw.terminate()
-
-    def _title(self) -> str:
-        return f"fractalview - {self.scene.label}" + (f" - {Path(self.source).name}" if self.source else "")
 
     # --- the loop ---------------------------------------------------------------------------------------
 
@@ -147,7 +115,7 @@ class App(Actions):
         log = open(self.settings.frame_log, "a", buffering=1) if self.settings.frame_log else None
         start = last = time.perf_counter()
         try:
-            while not self.quit:
+            while not self.state.quit:
                 if self._asleep():  # nothing to draw: no frame at all until an event or work is due
                     continue
                 if self._idle() and not self._idle_work_due(time.perf_counter()):
@@ -156,7 +124,7 @@ class App(Actions):
                     glfw.poll_events()
                 if glfw.window_should_close(self.window):  # the close button: asked like Ctrl+Q
                     glfw.set_window_should_close(self.window, False)
-                    self._apply(("quit",))
+                    self.apply(do.Quit())
                 t0 = time.perf_counter()
                 dt, last = t0 - last, t0
                 render_s, jobs = self.frame(t0, dt)
@@ -172,7 +140,7 @@ class App(Actions):
         return 0
 
     def _on_term(self, signum, frame) -> None:
-        self.quit = True
+        self.state.quit = True
         glfw.post_empty_event()
 
     def _asleep(self) -> bool:
@@ -181,7 +149,7 @@ class App(Actions):
         idle work due and nothing under way."""
         if glfw.get_window_attrib(self.window, glfw.ICONIFIED) or not glfw.get_window_attrib(self.window, glfw.VISIBLE):
             glfw.wait_events_timeout(wake.LOOK_S)  # until shown again: no frame, no idle work
-            return not (self.quit or glfw.window_should_close(self.window))
+            return not (self.state.quit or glfw.window_should_close(self.window))
         now = time.perf_counter()
         due = self._next_due(now)
         if due is not None and due <= now:
@@ -190,7 +158,7 @@ class App(Actions):
         if not self._sleeping:  # an event may have come during the last frame: look before sleeping
             seen = self.input.last_event
             glfw.poll_events()
-            if self.input.last_event != seen or self._woken or self.quit:
+            if self.input.last_event != seen or self._woken or self.state.quit:
                 return False
             self._sleeping = True
             self._write_ui_map(asleep=True)
@@ -199,7 +167,7 @@ class App(Actions):
         self._changed_files += self.watcher.changed()
         if self._changed_files or (pad and gamepad.touched(self.window)):
             self._woken = True
-        if self.quit or self._woken or glfw.window_should_close(self.window) or \
+        if self.state.quit or self._woken or glfw.window_should_close(self.window) or \
                 time.perf_counter() - self.input.last_event < wake.AWAKE_AFTER_INPUT_S:
             self._sleeping = False
             return False
@@ -208,14 +176,14 @@ class App(Actions):
     def _next_due(self, now: float) -> float | None:
         """When the next frame is due while the view rests: now if anything is under way or the user
         touched the input within AWAKE_AFTER_INPUT_S; the idle work's time; None: not before an event."""
-        if not self._idle() or self._woken or self.file_render is not None or self.panel.browser.dialogs.busy \
+        if not self._idle() or self._woken or self.state.jobs.file_render is not None or self.panel.browser.dialogs.busy \
                 or now - self.input.last_event < wake.AWAKE_AFTER_INPUT_S:
             return now
         return self._idle_work_at()
 
     def _idle_work_at(self) -> float | None:
         """When the effect costs or the neighbours' programs are due (Viewer.idle_work_due); None: done."""
-        return self.viewer.idle_work_due(self.shown, self.area_size, self.input.last_event,
+        return self.viewer.idle_work_due(self.state.shown, self.area_size, self.input.last_event,
                                          self.settings.idle_work and not self.problems())
 
     def _idle_work_due(self, now: float) -> bool:
@@ -226,37 +194,47 @@ class App(Actions):
     def _idle(self) -> bool:
         """Nothing to draw but what an event would bring. Events imgui holds for later frames count: it
         takes a burst (typed text, a click within one slow frame) a key or button change a frame."""
+        state = self.state
         measuring = self.effect_costs.measuring and not self.problems()
         queued = imgui.get_current_context().input_events_queue.size() > 0
-        return not (queued or self.scheduler.busy or self.view.fading or self.screenshot or measuring
-                    or self.input.held or self.undo.current != self.scene or self.timeline.playing
+        return not (queued or self.scheduler.busy or self.view.fading or state.jobs.screenshot or measuring
+                    or self.input.held or state.undo.current != state.scene or state.timeline.playing
                     or self._compile_shown)
 
     def frame(self, now: float, dt: float) -> tuple[float, int]:
+        state = self.state
         self.backend.process_inputs()
         imgui.new_frame()  # first: it decides whether the pointer is over the panel (Input.take)
         popups.close_on_escape_or_outside_click()  # before Input.take: the click that closes one counts
         gathered = with_pad(self.input.take(), gamepad.poll(self.window, dt, self.layout.area.h))
-        playing = self.timeline.playing  # since the last frame: it moves on by the wall time that frame took
-        self._handle_input(gathered, dt)
-        self.layout = arrange(self.window_size, self.panel.width, not self.panel.visible, status_bar.height())
-        intents = self.panel.draw(self)
+        playing = state.timeline.playing  # since the last frame: it moves on by the wall time that frame took
+        for intent in input.intents(gathered, state, dt, self.layout.area.h):
+            self.apply(intent)
+        reducer.track_camera(state)
+        self.layout = arrange(self.window_size, self.panel.width, not state.panel_visible, status_bar.height())
+        report = self.report()
+        asked = self.panel.draw(state, report)
         for overlay in (back_out_prompt, help_overlay, confirm_dialog):  # over the panel, shown without it too
-            intents += overlay.draw(self.panel.widgets, self)
-        for intent in intents:
-            self._apply(intent)
+            asked += overlay.draw(self.panel.widgets, state, report)
+        for intent in asked:
+            self.apply(intent)
         if playing:
-            self.timeline.advance(self.scene, dt)
-            self.timeline.sample(self.scene)  # a flight being recorded takes the view it flew to
-        self.poll_file_render()
+            state.timeline.advance(state.scene, dt)
+            state.timeline.sample(state.scene)  # a flight being recorded takes the view it flew to
+        ended = state.jobs.file_render.poll() if state.jobs.file_render is not None else None
+        if ended is not None:
+            self.apply(do.RenderEnded(*ended))
         changed_files, self._changed_files = self._changed_files + self.watcher.changed(), []
         self._woken = False
         if changed_files:
-            self._reload(changed_files)
+            self.apply(do.FilesChanged(tuple(changed_files)))
+        if state.title != self._title:
+            self._title = state.title
+            glfw.set_window_title(self.window, self._title)
         render_s, jobs = 0.0, 0
         fb = self.framebuffer_size
         if fb[0] > 0 and fb[1] > 0:  # a minimised window has no framebuffer
-            self.scheduler.budget_s = self.stats.draw_budget(self.frame_budget_s)
+            self.scheduler.budget_s = self.stats.draw_budget(state.tuning.frame_budget_s)
             x, y, w, h = self.area_viewport
             render_s, jobs = self._draw_fractal(now, (w, h))
             self.view.present(fb, (x, y))
@@ -266,49 +244,62 @@ class App(Actions):
         self.backend.render(imgui.get_draw_data())
         glfw.swap_buffers(self.window)
         busy = gathered.holding or imgui.is_any_item_active()
-        self.undo.settle(self.scene, now, busy)
+        state.undo.settle(state.scene, now, busy)
         self._write_ui_map()
         return render_s, jobs
 
+    def apply(self, intent: do.Intent) -> None:
+        reducer.apply(self.state, intent, self)
+
+    def report(self) -> ViewReport:
+        """What the panel shows of the window and the viewer this frame (view_report.py)."""
+        return ViewReport(self.window_size, self.layout, self.area_size, self.scheduler.status, self.scheduler.busy,
+                          self.scheduler.budget_s, self.stats.frame_ms, self.stats.render_ms,
+                          self.renderer.compilations, self.effect_costs, self.problems())
+
     # --- drawing the fractal ------------------------------------------------------------------------------
 
-    @property
-    def samples(self) -> int:
-        return max(int(self.scene.quality["aa"]), self.still_samples)
-
-    @property
-    def shown(self) -> Scene:
-        """The scene drawn: the app's at the timeline's time (the app's own when it does not move)."""
-        return self.timeline.scene_now(self.scene)
-
     def _draw_fractal(self, now: float, size: tuple[int, int]) -> tuple[float, int]:
-        if self.programs.compiles(self.shown) and not self._compile_shown:
+        state = self.state
+        shown = state.shown
+        if self.programs.compiles(shown) and not self._compile_shown:
             self._compile_shown = True  # a frame that says "compiling" first: the compile blocks the window
             self.view.resize(size)  # what present() shows meanwhile: the last picture, or black
             return 0.0, 0
         self._compile_shown = False
-        job = self.screenshot
-        spent, jobs = self.viewer.draw(now, size, self.shown, self.samples,  # a new scene each frame while playing
-                                       functools.partial(self.timeline.sample_scene, self.scene),  # blur
+        job = state.jobs.screenshot
+        spent, jobs = self.viewer.draw(now, size, shown, state.samples,  # a new scene each frame while playing
+                                       functools.partial(state.timeline.sample_scene, state.scene),  # blur
                                        job, measure_effects=self.settings.idle_work and not self.problems(),
                                        last_input=self.input.last_event)
         if self.viewer.problem:
-            self.reload_problem = self.viewer.problem
+            state.messages.reload_problem = self.viewer.problem
         if job is not None and job.done:
-            self.screenshot = None
-            self._write_screenshot(job.colour(), job.scene)
+            self.apply(do.ScreenshotRendered(job.colour(), job.scene))
         return spent, jobs
 
+    # --- what the reducer asks of the window (reducer.World) ---------------------------------------------
+
+    def finished_picture(self, scene: Scene, size: tuple[int, int], samples: int):
+        """The accumulated picture when it is `scene` at `size` with all its samples, else None."""
+        if self.viewer.shows(scene, size) and self.scheduler.accumulated == samples and not self.programs.error:
+            return self.view.read_accumulation()
+        return None
+
+    def tile_side(self) -> int:
+        return self.scheduler.tile_side()
+
     def _draw_status_bar(self) -> None:
+        state = self.state
         measuring = self.effect_costs.measuring and not self.scheduler.busy and not self.problems()
+        shot = state.jobs.screenshot
         self.status_text = status_bar.status_text(
             self.scheduler.status, self.stats.frame_ms, self.area_size, drafting=self.drafting,
-            compiling=self.programs.compiles(self.shown), measuring=measuring,
-            screenshot=self.screenshot.progress if self.screenshot else None, problems=self.problems(),
-            message=self.message)
+            compiling=self.programs.compiles(state.shown), measuring=measuring,
+            screenshot=shot.progress if shot else None, problems=self.problems(), message=state.messages.said)
         status_bar.draw(self.status_text, self.layout.status_bar, self.panel.widgets)
 
-    # --- the viewer's parts, which the panel and the actions read --------------------------------------
+    # --- the viewer's parts ------------------------------------------------------------------------------
 
     @property
     def scheduler(self):
@@ -330,10 +321,10 @@ class App(Actions):
     def drafting(self) -> bool:
         return self.viewer.drafting
 
-    # --- what the panel reads --------------------------------------------------------------------------
+    # --- the window ------------------------------------------------------------------------------------
 
     def problems(self) -> list[str]:
-        return [p for p in (self.programs.error, self.reload_problem, self.load_problem) if p]
+        return [p for p in [self.programs.error] + self.state.problems() if p]
 
     @property
     def window_size(self) -> tuple[int, int]:
@@ -354,19 +345,13 @@ class App(Actions):
         return self.area_viewport[2:]
 
     def _distance(self, point) -> float:
-        scene = self.shown
+        """The shown scene's DE at a point, by the GPU probe (surface.py), kept per scene structure."""
+        scene = self.state.shown
         key = (scene.fractal, repr(scene.params), repr(scene.hybrid), repr(scene.objects),
                scene.quality["iterations"])
         if self._distance_for is None or self._distance_for[0] != key:
             self._distance_for = (key, distance_function(scene, self.renderer.probe, self.renderer.probe_bound))
         return self._distance_for[1](point)
-
-    def _update_distance(self) -> None:
-        scene = self.shown
-        if self._distance_scene is not scene:
-            self._distance_scene = scene
-            self.controller.min_distance = closest_approach(scene)
-            self.camera_distance = self._distance(scene.camera["position"])
 
     # --- for automation: the frame log and the widget map -------------------------------------------------
 
@@ -376,7 +361,7 @@ class App(Actions):
             "t": round(t, 4), "frame_ms": round(frame_s * 1000, 2), "render_ms": round(render_s * 1000, 2),
             "jobs": jobs, "phase": status.phase, "progress": round(status.progress, 3),
             "resolution": list(status.resolution), "samples": status.samples,
-            "screenshot": self.screenshot is not None, "measuring": self.effect_costs.measuring,
+            "screenshot": self.state.jobs.screenshot is not None, "measuring": self.effect_costs.measuring,
             "costs_ms": {k: round(v, 2) for k, v in self.effect_costs.costs_ms.items()},
             "problems": self.problems()}) + "\n")
 
@@ -387,17 +372,17 @@ class App(Actions):
         if path is None:
             return
         self._frames_drawn += 0 if asleep else 1  # so that a reader can wait for frames rather than for time
+        state, fields, timeline = self.state, self.state.fields, self.state.timeline
         data = {"frame": self._frames_drawn, "asleep": time.time() if asleep else None,
                 "window": list(self.window_size), "widgets": self.panel.rects,
-                "scene": self.scene.to_dict(), "phase": self.scheduler.phase, "problems": self.problems(),
-                "typing": imgui.get_io().want_text_input, "message": self.message,
-                "fields": {"open": self.panel.fields.open_path, "save": self.panel.fields.save_path,
-                           "keep_camera": self.panel.fields.keep_camera},
-                "time": self.timeline.time, "playing": self.timeline.playing,
-                "recording": self.timeline.recording, "edits": list(self.timeline.edits),
-                "help": self.help_shown, "asking": self.confirm.pending and self.confirm.pending.kind,
-                "inside": self.inside_solid, "camera_distance": self.camera_distance,
-                "rendering": self.file_render is not None, "rendered": self.last_render,
+                "scene": state.scene.to_dict(), "phase": self.scheduler.phase, "problems": self.problems(),
+                "typing": imgui.get_io().want_text_input, "message": state.messages.said,
+                "fields": {"open": fields.open_path, "save": fields.save_path, "keep_camera": fields.keep_camera},
+                "time": timeline.time, "playing": timeline.playing,
+                "recording": timeline.recording, "edits": list(timeline.edits),
+                "help": state.help_shown, "asking": state.confirm.pending and state.confirm.pending.kind,
+                "inside": state.inside_solid, "camera_distance": state.camera_distance,
+                "rendering": state.jobs.file_render is not None, "rendered": state.jobs.last_render,
                 "fading": self.view.fading}
         data.update(self._layout_state())
         tmp = path.with_name(path.name + ".tmp")
@@ -423,5 +408,5 @@ def run(scene: Scene, source: str | None, settings: Settings,
     """ask_embedded: (a picture, the formulas it carries) to ask about running first (formula_embed)."""
     app = App(scene, source, settings)
     if ask_embedded is not None:
-        app.confirm.embedded_code(*ask_embedded)
+        app.state.confirm.embedded_code(*ask_embedded)
     return app.run()

@@ -5,19 +5,21 @@ from __future__ import annotations
 
 from imgui_bundle import imgui
 
+from . import intents as do
 
-def draw(widgets, app) -> list[tuple]:
-    if not app.inside_solid:
+
+def draw(widgets, state, report) -> list:
+    if not state.inside_solid:
         return []
-    width, height = app.window_size
+    width, height = report.window_size
     imgui.set_next_window_pos(imgui.ImVec2(width / 2, height - 12), imgui.Cond_.always, imgui.ImVec2(0.5, 1.0))
     flags = imgui.WindowFlags_.no_decoration | imgui.WindowFlags_.always_auto_resize | \
         imgui.WindowFlags_.no_saved_settings | imgui.WindowFlags_.no_focus_on_appearing
     imgui.begin("inside the solid", None, int(flags))
     widgets.record_window("inside")
-    imgui.text_colored(imgui.ImVec4(1.0, 0.6, 0.4, 1.0), f"Inside the solid (distance {app.camera_distance:.3g})")
+    imgui.text_colored(imgui.ImVec4(1.0, 0.6, 0.4, 1.0), f"Inside the solid (distance {state.camera_distance:.3g})")
     imgui.same_line()
     pressed = widgets.button("Back out (Backspace)", "button.back_out",
                              "Step back along the path flown, to the last place outside the surface")
     imgui.end()
-    return [("back_out",)] if pressed else []
+    return [do.BackOut()] if pressed else []

@@ -1,13 +1,16 @@
-"""Questions asked before something is lost: quitting with unsaved changes, and saving over a file. A
-small state machine without imgui (confirm_dialog.py draws the pending question as a modal): each
+"""Questions asked before something is lost: quitting or opening another scene with unsaved changes
+(asked the same way: Save, go ahead, Cancel), saving over a file, and running the code a picture
+carries. A small state machine without imgui (confirm_dialog.py draws the pending question as a modal): each
 request either goes ahead at once, as an outcome, or leaves a Question pending, and the answer to it
 gives the outcome. Nothing is overwritten or thrown away without a yes.
 
-Outcomes, which actions.py carries out:
+Outcomes, which reducer.py carries out:
     ("exit",)                               quit now
-    ("write", path, overwrite, then_quit)   save the scene to path (overwrite: the user said yes to it)
-    ("save_then_quit",)                     save to the Files section's path, asking as Ctrl+S does, then quit
-    ("open_running", path)                  open a picture, compiling the code it carries (formula_embed)
+    ("write", path, overwrite, then)        save the scene to path (overwrite: the user said yes to it), then
+                                            carry out `then` (an outcome, or None)
+    ("save_then", then)                     save to the Files section's path, asking as Ctrl+S does, then `then`
+    ("open", path, running, discard)        open a scene; running: compiling the code a picture carries
+                                            (formula_embed); discard: the user said yes to losing the edits
 """
 
 from __future__ import annotations
@@ -15,18 +18,19 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Mapping
 
-QUIT, OVERWRITE, EMBEDDED = "quit", "overwrite", "embedded"
-SAVE, DISCARD, CANCEL, REPLACE, RUN = "Save", "Quit", "Cancel", "Overwrite", "Run its code"
+QUIT, OPEN, OVERWRITE, EMBEDDED = "quit", "open", "overwrite", "embedded"
+SAVE, DISCARD, CANCEL, REPLACE, RUN, OPEN_ANYWAY = "Save", "Quit", "Cancel", "Overwrite", "Run its code", "Open"
+LOSING = (QUIT, OPEN)  # the questions before unsaved edits are lost: Save, go ahead, or Cancel
 
 
 @dataclass(frozen=True)
 class Question:
-    kind: str  # QUIT or OVERWRITE
+    kind: str  # QUIT, OPEN, OVERWRITE or EMBEDDED
     title: str  # the modal's title (also its imgui id)
     text: str
     choices: tuple[str, ...]  # the buttons, in order; the last one cancels
     path: str = ""
-    then_quit: bool = False  # an overwrite asked on the way out: quit once written
+    then: tuple | None = None  # what a yes goes on to: quitting or opening (after saving, if Save)
 
 
 class Confirmations:
@@ -38,17 +42,24 @@ class Confirmations:
         if not unsaved:
             return ("exit",)
         self.pending = Question(QUIT, "Quit without saving?", f"Unsaved changes: {', '.join(unsaved)}.",
-                                (SAVE, DISCARD, CANCEL))
+                                (SAVE, DISCARD, CANCEL), then=("exit",))
         return None
 
-    def save(self, path: str, exists: bool, overwrite: bool = False, then_quit: bool = False) -> tuple | None:
+    def open(self, path: str, unsaved: list[str], running: bool = False) -> None:
+        """Opening a scene over unsaved edits (from the path field, the browser, a drop or a dialog)."""
+        self.pending = Question(OPEN, "Open without saving?",
+                                f"Unsaved changes: {', '.join(unsaved)}. Opening {path} puts them aside "
+                                "(Ctrl+Z brings them back, until you quit).", (SAVE, OPEN_ANYWAY, CANCEL), path,
+                                ("open", path, running, True))
+
+    def save(self, path: str, exists: bool, overwrite: bool = False, then: tuple | None = None) -> tuple | None:
         """Ctrl+S or Save scene onto `path`; `overwrite`: the panel's "replace an existing file", a yes
-        given beforehand."""
+        given beforehand; `then`: what to carry out once written."""
         if exists and not overwrite:
             self.pending = Question(OVERWRITE, "Overwrite?", f"{path} already exists. Replace it with this scene?",
-                                    (REPLACE, CANCEL), path, then_quit)
+                                    (REPLACE, CANCEL), path, then)
             return None
-        return ("write", path, overwrite, then_quit)
+        return ("write", path, overwrite, then)
 
     def embedded_code(self, path: str, names: tuple[str, ...]) -> None:
         """Opening a picture that carries the code of formulas this machine lacks."""
@@ -62,11 +73,11 @@ class Confirmations:
         question, self.pending = self.pending, None
         if question is None or choice not in question.choices or choice == CANCEL:
             return None
-        if question.kind == QUIT:
-            return ("exit",) if choice == DISCARD else ("save_then_quit",)
+        if question.kind in LOSING:
+            return ("save_then", question.then) if choice == SAVE else question.then
         if question.kind == EMBEDDED:
-            return ("open_running", question.path)
-        return ("write", question.path, True, question.then_quit)
+            return ("open", question.path, True, False)
+        return ("write", question.path, True, question.then)
 
 
 def unsaved_changes(saved: Mapping[str, Any], scene: Mapping[str, Any]) -> list[str]:

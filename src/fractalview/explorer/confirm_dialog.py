@@ -6,17 +6,18 @@ from __future__ import annotations
 
 from imgui_bundle import imgui
 
+from . import intents as do
 from .confirm import CANCEL
 
 
-def draw(widgets, app) -> list[tuple]:
-    """("answer", CHOICE) once a button is pressed."""
-    question = app.confirm.pending
+def draw(widgets, state, report) -> list:
+    """An Answer once a button is pressed."""
+    question = state.confirm.pending
     if question is None:
         return []
     if not imgui.is_popup_open(question.title):
         imgui.open_popup(question.title)
-    width, height = app.window_size
+    width, height = report.window_size
     imgui.set_next_window_pos(imgui.ImVec2(width / 2, height / 2), imgui.Cond_.always, imgui.ImVec2(0.5, 0.5))
     opened, _ = imgui.begin_popup_modal(question.title, None, int(imgui.WindowFlags_.always_auto_resize))
     if not opened:
@@ -30,9 +31,9 @@ def draw(widgets, app) -> list[tuple]:
         if n:
             imgui.same_line()
         if widgets.button(f"{choice}##confirm", f"confirm.{choice.lower().replace(' ', '_')}"):
-            intents.append(("answer", choice))
+            intents.append(do.Answer(choice))
     if not intents and imgui.is_key_pressed(imgui.Key.escape):
-        intents.append(("answer", CANCEL))
+        intents.append(do.Answer(CANCEL))
     if intents:
         imgui.close_current_popup()
     imgui.end_popup()

@@ -6,17 +6,18 @@ from __future__ import annotations
 
 from imgui_bundle import imgui
 
+from . import intents as do
 from .key_bindings import SECTIONS, listed
 
 TITLE = "Keys and mouse"
 KEY_COLOUR = imgui.ImVec4(1.0, 0.85, 0.45, 1.0)
 
 
-def draw(widgets, app) -> list[tuple]:
-    """The overlay, when app.help_shown; ("help",) when its Close button is pressed."""
-    if not app.help_shown:
+def draw(widgets, state, report) -> list:
+    """The overlay, when state.help_shown; ToggleHelp when its Close button is pressed."""
+    if not state.help_shown:
         return []
-    width, height = app.window_size
+    width, height = report.window_size
     imgui.set_next_window_pos(imgui.ImVec2(width / 2, height / 2), imgui.Cond_.always, imgui.ImVec2(0.5, 0.5))
     imgui.set_next_window_size(imgui.ImVec2(min(720, width - 16), min(600, height - 16)), imgui.Cond_.always)
     imgui.set_next_window_bg_alpha(0.94)
@@ -42,4 +43,4 @@ def draw(widgets, app) -> list[tuple]:
                 imgui.text_wrapped(binding.help)
         imgui.end_table()
     imgui.end()
-    return [("help",)] if pressed else []
+    return [do.ToggleHelp()] if pressed else []

@@ -2,7 +2,8 @@
 panel wants them (a text field has the keyboard, the pointer is over the panel).
 
 Held keys are tracked from key events, not polled, and a key pressed and released within one slow frame
-still counts as held for that frame, so quick taps are never lost.
+still counts as held for that frame, so quick taps are never lost. intents() says what a frame's input
+asks for, as the panel's widgets do.
 """
 
 from __future__ import annotations
@@ -13,6 +14,8 @@ from dataclasses import dataclass, field
 import glfw
 from imgui_bundle import imgui
 
+from . import intents as do
+from . import key_bindings
 from .camera_controller import Movement
 from .key_bindings import MOVE, SHIFT
 
@@ -160,6 +163,26 @@ def with_pad(frame: FrameInput, pad) -> FrameInput:
     holding = frame.holding or bool(p) or pad.look != (0.0, 0.0) or bool(pad.speed_steps)
     return FrameInput(movement, frame.fast, look, frame.scroll + pad.speed_steps, frame.presses, frame.drops,
                       holding)
+
+
+def intents(frame: FrameInput, state, dt: float, view_height: float) -> list[do.Intent]:
+    """What a frame's input asks of the explorer: each key press as its binding says (key_bindings.py,
+    read from the ExplorerState), the first file dropped opened, the camera moved by the held keys and
+    turned by the drag (measured against the view's height on the screen), the wheel's notches."""
+    asked = []
+    for press in frame.presses:
+        binding = key_bindings.binding_for(press.key, press.ctrl, press.shift)
+        intent = binding.intent(state, press.key) if binding is not None else None
+        if intent is not None:
+            asked.append(intent)
+    asked += [do.Open(path) for path in frame.drops[:1]]  # a drop of several files opens the first
+    if frame.movement:
+        asked.append(do.Move(frame.movement, dt, frame.fast))
+    if frame.look != (0.0, 0.0):
+        asked.append(do.Look(*frame.look, view_height))
+    if frame.scroll:
+        asked.append(do.SpeedStep(frame.scroll))
+    return asked
 
 
 def _axis(keys: set[int], table: dict[int, int]) -> float:

@@ -1,10 +1,11 @@
-"""Every key and mouse action of the explorer, in one table. actions.py dispatches key presses through it,
-input.py takes its movement keys from it, and the help overlay (H or ?), the panel's key list and the
+"""Every key and mouse action of the explorer, in one table. input.py turns key presses into intents
+through it and takes its movement keys from it, and the help overlay (H or ?), the panel's key list and the
 key tables in README.md and docs/explorer.md are generated from it (tests/test_explorer_keys.py checks
 the docs against it), so a key is declared once.
 
-A binding's `intent(app, key)` gives the intent a press applies (actions.py's _apply); a binding without
-one is held (movement) or a mouse gesture, handled by input.py, and is listed here for the help only.
+A binding's `intent(state, key)` gives the intent a press asks for (intents.py; reducer.py applies it),
+read from the explorer's state (state.py); a binding without one is held (movement) or a mouse gesture,
+handled by input.py, and is listed here for the help only.
 """
 
 from __future__ import annotations
@@ -14,6 +15,8 @@ from typing import Any, Callable
 
 import glfw
 
+from . import intents as do
+
 FLY, ORBIT = "fly", "orbit"  # camera_controller's modes (not imported: it would pull numpy into the docs' check)
 
 # held keys as axes of a Movement (input.py): forward (W/S), right (D/A), up (E, Space / Q, C)
@@ -22,7 +25,7 @@ MOVE = {"forward": {glfw.KEY_W: 1, glfw.KEY_S: -1}, "right": {glfw.KEY_D: 1, glf
 SHIFT = (glfw.KEY_LEFT_SHIFT, glfw.KEY_RIGHT_SHIFT)
 DIGITS = {getattr(glfw, f"KEY_{n}"): n for n in range(1, 10)}
 
-Intent = Callable[[Any, int], "tuple | None"]
+Intent = Callable[[Any, int], "do.Intent | None"]  # (the ExplorerState, the key) -> what the press asks
 
 
 @dataclass(frozen=True)
@@ -38,10 +41,6 @@ class Binding:
     def matches(self, key: int, ctrl: bool, shift: bool) -> bool:
         return self.intent is not None and key in self.keys and ctrl == self.ctrl and \
             (self.shift is None or shift == self.shift)
-
-
-def _fields(app):
-    return app.panel.fields
 
 
 def _held(label: str, help: str, *keys: int) -> Binding:
@@ -64,41 +63,41 @@ BINDINGS: tuple[Binding, ...] = (
             "Mouse"),
     Binding("scroll", "fly speed, x1.25 a notch (orbit: zoom)", "Mouse"),
     _press("+ / -", "fly speed, x1.25 a step (orbit: zoom)", (glfw.KEY_EQUAL, glfw.KEY_KP_ADD),
-           lambda app, key: ("speed_step", 1), "Fly and orbit"),
-    _press("-", "", (glfw.KEY_MINUS, glfw.KEY_KP_SUBTRACT), lambda app, key: ("speed_step", -1), "Fly and orbit"),
+           lambda state, key: do.SpeedStep(1), "Fly and orbit"),
+    _press("-", "", (glfw.KEY_MINUS, glfw.KEY_KP_SUBTRACT), lambda state, key: do.SpeedStep(-1), "Fly and orbit"),
     _press("O", "fly / orbit (orbit turns around the surface in the middle of the view)", (glfw.KEY_O,),
-           lambda app, key: ("mode", ORBIT if app.controller.mode == FLY else FLY)),
+           lambda state, key: do.SetCameraMode(ORBIT if state.controller.mode == FLY else FLY)),
     _press("Backspace", "back out: step back along the path flown, to the last place outside the surface",
-           (glfw.KEY_BACKSPACE,), lambda app, key: ("back_out",)),
-    _press("R", "back to the view the scene opened with", (glfw.KEY_R,), lambda app, key: ("reset_view",)),
+           (glfw.KEY_BACKSPACE,), lambda state, key: do.BackOut()),
+    _press("R", "back to the view the scene opened with", (glfw.KEY_R,), lambda state, key: do.ResetView()),
     _press("B", "bookmark the view and the whole scene (named \"view N\"; name it in the Camera section)",
-           (glfw.KEY_B,), lambda app, key: ("bookmark", "")),
+           (glfw.KEY_B,), lambda state, key: do.SaveBookmark("")),
     _press("1 ... 9", "go to bookmark N (of this fractal)", tuple(DIGITS),
-           lambda app, key: ("goto_number", DIGITS[key])),
+           lambda state, key: do.GoToNumber(DIGITS[key])),
     _press("P or F12", "screenshot, at the size chosen in the Files section", (glfw.KEY_P, glfw.KEY_F12),
-           lambda app, key: ("screenshot", _fields(app).scale)),
+           lambda state, key: do.Screenshot(state.fields.scale)),
     _press("Ctrl+Z", "undo any edit of the scene (a slider drag or a flight is one step)", (glfw.KEY_Z,),
-           lambda app, key: ("undo",), ctrl=True, shift=False),
-    _press("Ctrl+Y or Ctrl+Shift+Z", "redo", (glfw.KEY_Y,), lambda app, key: ("redo",), ctrl=True),
-    _press("Ctrl+Shift+Z", "", (glfw.KEY_Z,), lambda app, key: ("redo",), ctrl=True, shift=True),
+           lambda state, key: do.Undo(), ctrl=True, shift=False),
+    _press("Ctrl+Y or Ctrl+Shift+Z", "redo", (glfw.KEY_Y,), lambda state, key: do.Redo(), ctrl=True),
+    _press("Ctrl+Shift+Z", "", (glfw.KEY_Z,), lambda state, key: do.Redo(), ctrl=True, shift=True),
     _press("Ctrl+S", "save the scene to the path in the Files section (asks before replacing a file)",
-           (glfw.KEY_S,), lambda app, key: ("save", _fields(app).save_path, _fields(app).overwrite), ctrl=True),
+           (glfw.KEY_S,), lambda state, key: do.Save(state.fields.save_path, state.fields.overwrite), ctrl=True),
     _press("F1", "collapse / expand the panel (collapsed, the fractal takes the whole window)", (glfw.KEY_F1,),
-           lambda app, key: ("toggle_panel",)),
-    _press("H or ?", "show / hide the help overlay: this list, over the view", (glfw.KEY_H, glfw.KEY_SLASH), lambda app, key: ("help",)),
+           lambda state, key: do.TogglePanel()),
+    _press("H or ?", "show / hide the help overlay: this list, over the view", (glfw.KEY_H, glfw.KEY_SLASH), lambda state, key: do.ToggleHelp()),
     _press("Ctrl+Q", "quit (asks first when the scene has unsaved changes; so does closing the window)",
-           (glfw.KEY_Q,), lambda app, key: ("quit",), ctrl=True),
-    _press("K", "play / pause", (glfw.KEY_K,), lambda app, key: ("timeline", "play", not app.timeline.playing),
+           (glfw.KEY_Q,), lambda state, key: do.Quit(), ctrl=True),
+    _press("K", "play / pause", (glfw.KEY_K,), lambda state, key: do.Play(not state.timeline.playing),
            TIMELINE),
-    _press("Home", "back to the start", (glfw.KEY_HOME,), lambda app, key: ("timeline", "seek", 0.0), TIMELINE),
+    _press("Home", "back to the start", (glfw.KEY_HOME,), lambda state, key: do.Seek(0.0), TIMELINE),
     _press("I / Shift+I", "set / delete the key at the current time", (glfw.KEY_I,),
-           lambda app, key: ("timeline", "set_key"), TIMELINE, shift=False),
-    _press("Shift+I", "", (glfw.KEY_I,), lambda app, key: ("timeline", "delete_key"), TIMELINE, shift=True),
+           lambda state, key: do.SetKey(), TIMELINE, shift=False),
+    _press("Shift+I", "", (glfw.KEY_I,), lambda state, key: do.DeleteKey(), TIMELINE, shift=True),
     _press("Left / Right", "the previous / next key", (glfw.KEY_LEFT,),
-           lambda app, key: ("timeline", "previous_key"), TIMELINE),
-    _press("Right", "", (glfw.KEY_RIGHT,), lambda app, key: ("timeline", "next_key"), TIMELINE),
+           lambda state, key: do.StepToKey(-1), TIMELINE),
+    _press("Right", "", (glfw.KEY_RIGHT,), lambda state, key: do.StepToKey(1), TIMELINE),
     _press("F", "record a flight; again: stop, and keep it as camera keys", (glfw.KEY_F,),
-           lambda app, key: ("timeline", "record", not app.timeline.recording), TIMELINE),
+           lambda state, key: do.Record(not state.timeline.recording), TIMELINE),
     # read by gamepad.py through GLFW's gamepad API, listed here for the help
     Binding("left stick", "fly forward / back and sideways, as fast as it is pushed (orbit: zoom, and around "
             "the target)", "Gamepad"),

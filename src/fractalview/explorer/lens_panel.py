@@ -1,7 +1,7 @@
 """Depth of field in the camera section: the aperture and the focus distance on logarithmic sliders
 (lens radii and distances that matter span decades, from 0 up), what is in focus now, and "focus on the
 centre", which puts the plane in focus at the surface under the middle of the view (what O picks as the
-orbit target). Edits go back as ("set", ("camera",), KEY, value) intents, as the panel's others do.
+orbit target). Edits go back as SetValue(("camera",), KEY, value) intents, as the panel's others do.
 
 UI map ids: camera.aperture, camera.focus_distance, camera.focus_here.
 """
@@ -14,27 +14,28 @@ from imgui_bundle import imgui
 
 from ..model.sections import CAMERA
 from ..rendering import lens
+from . import intents as do
 from .style import DIM
 from .widgets import fit_label, tooltip, track_coloured
 
 KEYS = ("aperture", "focus_distance")  # drawn here, not by the panel's generic parameter widgets
 
 
-def draw(panel, app, intents: list[tuple]) -> None:
+def draw(panel, state, intents: list) -> None:
     imgui.separator_text("Depth of field")
-    camera = app.shown.camera
+    camera = state.shown.camera
     reach = {"aperture": CAMERA.param("aperture").max,  # a focus past the longest ray shows nothing
-             "focus_distance": min(CAMERA.param("focus_distance").max, float(app.shown.quality["max_distance"]))}
+             "focus_distance": min(CAMERA.param("focus_distance").max, float(state.shown.quality["max_distance"]))}
     for key in KEYS:
         value = _slider(panel, CAMERA.param(key), float(camera[key]), reach[key])
         if value is not None:
-            intents.append(("set", ("camera",), key, value))
+            intents.append(do.SetValue(("camera",), key, value))
     where = " (the target's distance)" if camera["focus_distance"] == 0.0 else ""
     sharp = "a pinhole: all in focus" if camera["aperture"] == 0.0 else f"in focus at {lens.focus_distance(camera):.4g}{where}"
     imgui.text_colored(DIM, sharp)
     if panel.widgets.button("focus on the centre", "camera.focus_here",
                             "The plane in focus through the surface under the middle of the view (else the target)"):
-        intents.append(("set", ("camera",), "focus_distance", focus_here(app.controller, camera)))
+        intents.append(do.SetValue(("camera",), "focus_distance", focus_here(state.controller, camera)))
 
 
 def focus_here(controller, camera) -> float:

@@ -1,9 +1,9 @@
 """The panel's view of a scene's objects: a section per object, nested for groups, with its
 parameters, transform, operator and k, material, deformations and domain operations, and buttons to
 hide, duplicate, move and remove it; at the end, a list to add a shape or a fractal. Everything is read
-from the declarations; what the user asks for goes back as intents:
-("object", VERB, PATH, ...) with VERB a function of fractalview.model.object_edits, and ("set", (TABLE,), KEY,
-VALUE) with TABLE an object path such as "objects[1].params".
+from the declarations; what the user asks for goes back as intents (intents.py): the object edits
+(AddObject, HideObject, MoveObject, ...) by the object's path, and SetValue with `where` an object's
+table such as ("objects[1].params",).
 """
 
 from __future__ import annotations
@@ -12,17 +12,18 @@ from imgui_bundle import imgui
 
 from ..library import catalog
 from ..model.scene_objects import MATERIAL, TRANSFORM
+from . import intents as do
 from .style import DIM
 from .widgets import beside, button_width
 
 
-def draw(panel, app, intents: list[tuple]) -> None:
+def draw(panel, state, intents: list) -> None:
     """The "Objects" section (open for a scene of objects; closed, to start one, for a fractal): `panel`
     lends its widgets, its headers and its parameter widgets."""
-    flags = int(imgui.TreeNodeFlags_.default_open) if app.shown.objects else 0
+    scene = state.shown
+    flags = int(imgui.TreeNodeFlags_.default_open) if scene.objects else 0
     if not panel._header("Objects", "objects", flags):
         return
-    scene = app.shown
     if not scene.objects:
         imgui.text_colored(DIM, f"one fractal ({scene.fractal}); add an object to compose a scene")
     for index, obj in enumerate(scene.objects):
@@ -30,7 +31,7 @@ def draw(panel, app, intents: list[tuple]) -> None:
     _adder(panel, "", intents)
 
 
-def _object(panel, obj, path: str, index: int, siblings: int, intents: list[tuple]) -> None:
+def _object(panel, obj, path: str, index: int, siblings: int, intents: list) -> None:
     label = obj.name or "group"
     opened = imgui.tree_node_ex(f"{path}: {label}{' (hidden)' if obj.hidden else ''}##{path}",
                                 int(imgui.TreeNodeFlags_.default_open))
@@ -58,55 +59,55 @@ def _object(panel, obj, path: str, index: int, siblings: int, intents: list[tupl
     imgui.tree_pop()
 
 
-def _tools(panel, obj, path: str, index: int, siblings: int, intents: list[tuple]) -> None:
+def _tools(panel, obj, path: str, index: int, siblings: int, intents: list) -> None:
     changed, shown = panel.widgets.checkbox(f"shown##{path}", not obj.hidden, f"object.{path}.shown",
                                             "A hidden object is left out of the compiled program")
     if changed:
-        intents.append(("object", "set_hidden", path, not shown))
-    for label, verb, args, enabled, tip in (("up", "move_object", (-1,), index > 0, "Earlier in the CSG order"),
-                                            ("down", "move_object", (1,), index < siblings - 1, "Later in the CSG order"),
-                                            ("copy", "duplicate_object", (), True, "Duplicate, moved along x"),
-                                            ("remove", "remove_object", (), siblings > 1, "")):
+        intents.append(do.HideObject(path, not shown))
+    for label, intent, enabled, tip in (("up", do.MoveObject(path, -1), index > 0, "Earlier in the CSG order"),
+                                        ("down", do.MoveObject(path, 1), index < siblings - 1, "Later in the CSG order"),
+                                        ("copy", do.DuplicateObject(path), True, "Duplicate, moved along x"),
+                                        ("remove", do.RemoveObject(path), siblings > 1, "")):
         beside(button_width(label))
         imgui.begin_disabled(not enabled)
         if panel.widgets.button(f"{label}##{path}", f"object.{path}.{label}", tip):
-            intents.append(("object", verb, path, *args))
+            intents.append(intent)
         imgui.end_disabled()
 
 
-def _operator(panel, obj, path: str, intents: list[tuple]) -> None:
+def _operator(panel, obj, path: str, intents: list) -> None:
     operators = catalog.nodes("operator")
     op = panel.widgets.catalogue_combo(f"op##{path}", operators, obj.op)
     if op is not None:
-        intents.append(("object", "set_operator", path, op))
+        intents.append(do.SetOperator(path, op))
     panel.widgets.record(f"object.{path}.op")
     if obj.op in operators:
         panel._params(operators[obj.op].params, obj.op_params, (path,), intents)
 
 
-def _material(panel, obj, path: str, intents: list[tuple]) -> None:
+def _material(panel, obj, path: str, intents: list) -> None:
     changed, own = panel.widgets.checkbox(f"own material##{path}", obj.material is not None,
                                           f"object.{path}.material", "Else the group's, or the scene's colouring")
     if changed:
-        intents.append(("object", "set_material", path, own))
+        intents.append(do.OwnMaterial(path, own))
     if obj.material is not None:
         panel._params(MATERIAL.params, obj.material, (f"{path}.material",), intents)
 
 
-def _modifiers(panel, obj, path: str, kind: str, intents: list[tuple]) -> None:
+def _modifiers(panel, obj, path: str, kind: str, intents: list) -> None:
     known = catalog.nodes(kind)
     for j, modifier in enumerate(getattr(obj, kind)):
         imgui.separator_text(f"{kind}: {modifier.type}")
         if panel.widgets.button(f"drop##{path}.{kind}{j}", f"object.{path}.{kind}[{j}].drop"):
-            intents.append(("object", "remove_modifier", path, kind, j))
+            intents.append(do.RemoveModifier(path, kind, j))
         if modifier.type in known:
             panel._params(known[modifier.type].params, modifier.params, (f"{path}.{kind}[{j}]",), intents)
     added = panel.widgets.catalogue_combo(f"add {kind}##{path}", known, "")
     if added is not None:
-        intents.append(("object", "add_modifier", path, kind, added))
+        intents.append(do.AddModifier(path, kind, added))
 
 
-def _adder(panel, group: str, intents: list[tuple]) -> None:
+def _adder(panel, group: str, intents: list) -> None:
     """A list of every shape and fractal: the one picked joins the scene (or the group) by union."""
     where = group or "scene"
     if imgui.begin_combo(f"add object##{where}", ""):
@@ -114,6 +115,6 @@ def _adder(panel, group: str, intents: list[tuple]) -> None:
             imgui.separator_text(f"{kind}s")
             added = panel.widgets.catalogue_items(units, "", f"##add.{kind}", f"add.{where}.{kind}.")
             if added is not None:
-                intents.append(("object", "add_object", kind, added, group))
+                intents.append(do.AddObject(kind, added, group))
         imgui.end_combo()
     panel.widgets.record(f"add.{where}")

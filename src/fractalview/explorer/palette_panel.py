@@ -1,6 +1,6 @@
 """The palette editor, drawn where the panel meets a palette parameter ([colouring] palette): a chooser of
 the named palettes, the gradient as the shader shows it, and each stop's colour, position and removal,
-with a button to add one. Edits go back as ("set", where, "palette", stops) intents, through the Scene
+with a button to add one. Edits go back as SetValue(where, "palette", stops) intents, through the Scene
 like any edit (palette_edits.py does the work; stops are uniforms, so no edit recompiles).
 
 UI map ids: colouring.palette (the chooser), colouring.palette.gradient, colouring.palette.stops[i].colour,
@@ -13,6 +13,7 @@ from imgui_bundle import imgui
 
 from ..model import palettes
 from ..model.palettes import MAX_STOPS
+from . import intents as do
 from . import palette_edits
 from .style import DIM
 
@@ -20,25 +21,25 @@ STRIP_STEPS = 64  # colours across the gradient strip
 STRIP_HEIGHT = 18.0
 
 
-def draw(panel, param, values, where: tuple[str, ...], intents: list[tuple]) -> None:
+def draw(panel, param, values, where: tuple[str, ...], intents: list) -> None:
     """`values`: the table holding the palette (the colouring section: its base and accent give the cosine
     ramp); `where`: that table, as panel._params has it."""
     path = ".".join(where + (param.key,))
     value = values[param.key]
     chosen = _chooser(panel, param, value, path)
     if chosen is not None:
-        intents.append(("set", where, param.key, chosen))
+        intents.append(do.SetValue(where, param.key, chosen))
         value = chosen
     _strip(panel, value, values, path)
     if isinstance(value, str) and value == palettes.COSINE:
         imgui.text_colored(DIM, "the ramp base -> accent -> base (edit base and accent)")
         if panel.widgets.button(f"edit as stops##{path}", f"{path}.as_stops", "Start a gradient from this ramp"):
-            intents.append(("set", where, param.key, palette_edits.editable(value, values)))
+            intents.append(do.SetValue(where, param.key, palette_edits.editable(value, values)))
         return
     stops = palette_edits.editable(value, values)
     edited = _stops(panel, stops, path)
     if edited is not None and edited != stops:
-        intents.append(("set", where, param.key, edited))
+        intents.append(do.SetValue(where, param.key, edited))
 
 
 def _chooser(panel, param, value, path: str):

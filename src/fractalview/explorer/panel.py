@@ -1,17 +1,10 @@
 """The imgui panel, generated from the catalog's declarations: nothing here names a fractal or an
-effect. It reads the explorer's state and returns what the user asked for as intents, which the app
-applies: ("set", where, key, value) with where ("params",), ("camera",), (SECTION,) or
-("effects", NAME) or ("lights[i]",), ("fractal", name, keep_camera), ("effect", name, on), ("light", VERB, ...)
-(lights_panel.py), or a command such as
-("open", path), ("save", path, overwrite), ("screenshot", scale), ("bookmark", name), ("goto", mark),
-("forget", mark), ("reset_view",), ("undo",), ("redo",), ("mode", mode), ("speed", value),
-("stop_at_surface", on), ("budget_ms", value), ("still_samples", n), ("quit",), and the timeline's
-("timeline", VERB, ...) (timeline_panel.py).
+effect. It reads the explorer's state (state.py) and what the viewer reports this frame
+(view_report.py), and returns what the user asked for as intents (intents.py), which reducer.py
+applies. Text being typed is an intent too (EditField), so that nothing here changes the state.
 """
 
 from __future__ import annotations
-
-from dataclasses import dataclass
 
 from imgui_bundle import imgui
 
@@ -21,6 +14,7 @@ from ..library.declarations import Param
 from ..model.scene import HYBRID
 from ..model.sections import CAMERA, SHADER_SECTIONS, section_params
 from . import dock, key_bindings, lens_panel, lights_panel, objects_panel, palette_panel, render_panel, timeline_panel
+from . import intents as do
 from .camera_controller import FLY, ORBIT
 from .scene_browser import SceneBrowser
 from .style import DIM, GREEN, RED
@@ -30,26 +24,11 @@ SCALES = (1, 2, 3, 4)
 OPEN = int(imgui.TreeNodeFlags_.default_open)
 
 
-
-@dataclass
-class PanelFields:
-    """What the panel itself remembers between frames (text being typed, choices not yet applied)."""
-
-    open_path: str = ""
-    save_path: str = ""
-    overwrite: bool = False
-    bookmark_name: str = ""
-    scale: int = 1
-    keep_camera: bool = False  # switching fractal keeps the view rather than taking the fractal's own
-
-
 class Panel:
-    def __init__(self):
+    def __init__(self, ctx=None):
         self.widgets = Widgets()
-        self.fields = PanelFields()
-        self.visible = True
         self.width: float | None = None  # wanted by the splitter (None: the default for the window)
-        self.browser = SceneBrowser()  # the Scenes section and the file dialogs
+        self.browser = SceneBrowser(ctx)  # the Scenes section and the file dialogs (thumbnails in ctx)
         self.render_choices = render_panel.RenderChoices()
         self._state = lambda path: None  # how a value is marked: timeline.Timeline.state
 
@@ -57,63 +36,64 @@ class Panel:
     def rects(self) -> dict[str, list[float]]:
         return self.widgets.rects
 
-    def draw(self, app) -> list[tuple]:
-        intents: list[tuple] = []
+    def draw(self, state, report) -> list:
+        intents: list = []
         self.widgets.rects = {}
-        if not self.visible:
+        if not state.panel_visible:
             return intents
-        dock.place_panel(app.layout.panel)  # docked on the left; the fractal is drawn beside it
-        self._state = lambda path: app.timeline.state(app.scene, path)
+        dock.place_panel(report.layout.panel)  # docked on the left; the fractal is drawn beside it
+        self._state = lambda path: state.timeline.state(state.scene, path)
         expanded, _ = imgui.begin("fractalview", None, dock.PANEL_FLAGS)
         self.widgets.record_window("panel")
         if expanded:
             imgui.push_text_wrap_pos(0.0)  # no text runs past the panel's edge: it wraps
             imgui.push_item_width(-imgui.get_window_width() * 0.38)
-            self._status(app, intents)
-            self.browser.draw(self, app, intents)
-            timeline_panel.draw(self, app, intents)
-            if app.shown.objects:
-                objects_panel.draw(self, app, intents)
+            shown = state.shown
+            self._status(state, intents)
+            self.browser.draw(self, state, intents)
+            timeline_panel.draw(self, state, intents)
+            if shown.objects:
+                objects_panel.draw(self, state, intents)
             else:
-                self._fractal(app, intents)
-                self._hybrid(app, intents)
-            self._effects(app, intents)
-            if not app.shown.objects:
-                objects_panel.draw(self, app, intents)
-            self._camera(app, intents)
+                self._fractal(state, intents)
+                self._hybrid(state, intents)
+            self._effects(state, report, intents)
+            if not shown.objects:
+                objects_panel.draw(self, state, intents)
+            self._camera(state, intents)
             for name in SHADER_SECTIONS:
                 if name != "quality":
-                    self._section(app, name, intents)
+                    self._section(state, name, intents)
                 if name == "lighting":  # the lights besides the sun, right after it
-                    lights_panel.draw(self, app, intents)
-            self._quality(app, intents)
-            self._files(app, intents)
+                    lights_panel.draw(self, state, intents)
+            self._quality(state, report, intents)
+            self._files(state, report, intents)
             if self._header("Keys and mouse", "keys"):
                 imgui.text_unformatted(key_bindings.plain_text())  # the table the keys are bound by
             imgui.pop_item_width()
             imgui.pop_text_wrap_pos()
         imgui.end()
-        self.width = dock.splitter(app.layout, self.width, self.widgets)
+        self.width = dock.splitter(report.layout, self.width, self.widgets)
         return intents
 
     # --- sections --------------------------------------------------------------------------------------
 
-    def _status(self, app, intents) -> None:
+    def _status(self, state, intents) -> None:
         # the phase, the message and any problem are in the status bar (status_bar.py), not here
         if self.widgets.button("Undo", "button.undo", "Ctrl+Z"):
-            intents.append(("undo",))
+            intents.append(do.Undo())
         beside(button_width("Redo"))
         if self.widgets.button("Redo", "button.redo", "Ctrl+Y or Ctrl+Shift+Z"):
-            intents.append(("redo",))
+            intents.append(do.Redo())
         beside(button_width("Screenshot"))
         if self.widgets.button("Screenshot", "button.screenshot", "P or F12: the fractal, without the panel"):
-            intents.append(("screenshot", self.fields.scale))
+            intents.append(do.Screenshot(state.fields.scale))
 
-    def _fractal(self, app, intents) -> None:
+    def _fractal(self, state, intents) -> None:
         if not self._header("Fractal", "fractal", OPEN):
             return
         fractals = catalog.fractals()
-        scene = app.shown
+        scene, fields = state.shown, state.fields
         opened = imgui.begin_combo("fractal", scene.fractal)
         self.widgets.record("fractal")
         if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
@@ -121,26 +101,29 @@ class Panel:
         if opened:
             picked = self.widgets.catalogue_items(fractals, scene.fractal, record="fractal.")
             if picked is not None:
-                intents.append(("fractal", picked, self.fields.keep_camera))
+                intents.append(do.SwitchFractal(picked, fields.keep_camera))
             imgui.end_combo()
-        _, self.fields.keep_camera = self.widgets.checkbox(
-            "keep camera", self.fields.keep_camera, "fractal.keep_camera",
+        changed, keep = self.widgets.checkbox(
+            "keep camera", fields.keep_camera, "fractal.keep_camera",
             "Switching fractal keeps this camera; else it takes the fractal's own view (scenes/NAME.toml)")
+        if changed:
+            intents.append(do.EditField("keep_camera", keep))
         self._params(fractals[scene.fractal].params, scene.params, ("params",), intents)
 
-    def _hybrid(self, app, intents) -> None:
+    def _hybrid(self, state, intents) -> None:
         """A scene with a [hybrid] table: the section's knobs, then each slot's range and, after slot 0
         (whose parameters are the fractal's, above), its formula's parameters."""
-        hybrid = app.shown.hybrid
+        shown = state.shown
+        hybrid = shown.hybrid
         if not hybrid or HYBRID not in catalog.sections():
             return
         unit = catalog.sections()[HYBRID]
-        if not self._header(f"Hybrid: {' + '.join(hybrid_build.structure(app.shown))}", "hybrid", OPEN):
+        if not self._header(f"Hybrid: {' + '.join(hybrid_build.structure(shown))}", "hybrid", OPEN):
             return
         if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
             imgui.set_tooltip(unit.help)
         self._params(unit.params, hybrid, (HYBRID,), intents)
-        for k, (formula, params, slot) in enumerate(hybrid_build.chain(app.shown)):
+        for k, (formula, params, slot) in enumerate(hybrid_build.chain(shown)):
             where = f"{HYBRID}.slots[{k}]"
             imgui.separator_text(f"slot {k}: {formula}" + (" (the fractal's parameters)" if k == 0 else ""))
             self._params(hybrid_build.slot_unit().params, slot, (where,), intents)
@@ -148,10 +131,10 @@ class Panel:
             if k > 0 and declared is not None:
                 self._params(declared.params, params, (f"{where}.params",), intents)
 
-    def _effects(self, app, intents) -> None:
+    def _effects(self, state, report, intents) -> None:
         if not self._header("Effects", "effects", OPEN):
             return
-        scene, effects = app.shown, catalog.effects()
+        scene, effects, costs = state.shown, catalog.effects(), report.costs
         for name, unit in effects.items():
             on = name in scene.effects
             blockers = [other for other in unit.attrs.get("excludes", "").split(",") if other in scene.effects]
@@ -160,132 +143,138 @@ class Panel:
             changed, value = self.widgets.checkbox(f"{name}##effect.{name}", on, f"effect.{name}", tip)
             imgui.end_disabled()
             if changed:
-                intents.append(("effect", name, value))
+                intents.append(do.SetEffect(name, value))
             if on:
                 imgui.same_line()
-                imgui.text_colored(DIM, _cost(app, name))
+                imgui.text_colored(DIM, costs.shown(name))
                 imgui.indent()
                 self._params(unit.params, scene.effects[name], ("effects", name), intents)
                 imgui.unindent()
-        if app.effect_costs.measuring and not app.scheduler.busy and not app.problems():
+        if costs.measuring and not report.busy and not report.problems:
             imgui.text_colored(DIM, "measuring effect costs...")
-        elif app.effect_costs.costs_ms:
-            fw, fh = app.effect_costs.full_size
-            share = app.effect_costs.measured_pixels / max(1, fw * fh)
+        elif costs.costs_ms:
+            fw, fh = costs.full_size
+            share = costs.measured_pixels / max(1, fw * fh)
             imgui.text_colored(DIM, f"costs: ms per {fw}x{fh} frame, timed on {share:.0%} of it")
 
-    def _camera(self, app, intents) -> None:
+    def _camera(self, state, intents) -> None:
         if not self._header("Camera and views", "camera"):
             return
-        controller = app.controller
+        controller, shown = state.controller, state.shown
         if imgui.radio_button("fly", controller.mode == FLY):
-            intents.append(("mode", FLY))
+            intents.append(do.SetCameraMode(FLY))
         beside(box_width("orbit (O)"))
         if imgui.radio_button("orbit (O)", controller.mode == ORBIT):
-            intents.append(("mode", ORBIT))
+            intents.append(do.SetCameraMode(ORBIT))
         changed, speed = imgui.slider_float(fit_label("speed"), controller.speed, 0.001, 1000.0, "%.3g",
                                             int(imgui.SliderFlags_.logarithmic))
         self.widgets.record("camera.speed")
         if changed:
-            intents.append(("speed", speed))
+            intents.append(do.SetFlySpeed(speed))
         changed, stop = self.widgets.checkbox("stop at the surface", controller.stop_at_surface,
                                               "camera.stop_at_surface",
                                               "Never pass through the surface (moves are limited by the DE)")
         if changed:
-            intents.append(("stop_at_surface", stop))
-        distance = app.camera_distance
+            intents.append(do.StopAtSurface(stop))
+        distance = state.camera_distance
         imgui.text_colored(DIM, f"distance to surface {distance:.4g}" if distance == distance else
                            "distance to surface: no reference DE")
-        self._params(tuple(p for p in CAMERA.params if p.key not in lens_panel.KEYS), app.shown.camera, ("camera",),
+        self._params(tuple(p for p in CAMERA.params if p.key not in lens_panel.KEYS), shown.camera, ("camera",),
                      intents)
-        lens_panel.draw(self, app, intents)
+        lens_panel.draw(self, state, intents)
         imgui.separator_text("Views")
         if self.widgets.button("Reset view (R)", "button.reset_view",
                                "Back to the view of the scene open (after switching fractal: that fractal's own)"):
-            intents.append(("reset_view",))
-        self.fields.bookmark_name = self.widgets.text_field(fit_label("name##bookmark"), self.fields.bookmark_name,
-                                                            "field.bookmark")
+            intents.append(do.ResetView())
+        name = self.widgets.text_field(fit_label("name##bookmark"), state.fields.bookmark_name, "field.bookmark")
+        if name != state.fields.bookmark_name:
+            intents.append(do.EditField("bookmark_name", name))
         beside(button_width("Save view (B)"))
         if self.widgets.button("Save view (B)", "button.bookmark"):
-            intents.append(("bookmark", self.fields.bookmark_name))
-            self.fields.bookmark_name = ""
-        for i, mark in enumerate(app.bookmarks.for_fractal(app.shown.label)):
+            intents.append(do.SaveBookmark(name))
+        for i, mark in enumerate(state.bookmarks.for_fractal(shown.label)):
             if imgui.button(f"{i + 1}##go{i}"):
-                intents.append(("goto", mark))
+                intents.append(do.GoToBookmark(mark))
             imgui.same_line()
             imgui.text(mark.name)
             beside(imgui.calc_text_size("forget").x + 2 * imgui.get_style().frame_padding.x)
             if imgui.small_button(f"forget##forget{i}"):
-                intents.append(("forget", mark))
-        if app.bookmarks.problem:
-            imgui.text_colored(RED, app.bookmarks.problem)
+                intents.append(do.ForgetBookmark(mark))
+        if state.bookmarks.problem:
+            imgui.text_colored(RED, state.bookmarks.problem)
 
-    def _section(self, app, name: str, intents) -> None:
+    def _section(self, state, name: str, intents) -> None:
         unit = catalog.sections()[name]
         if self._header(name.capitalize(), name):
             if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
                 imgui.set_tooltip(unit.help)
-            self._params(section_params(name), getattr(app.shown, name), (name,), intents)
+            self._params(section_params(name), getattr(state.shown, name), (name,), intents)
 
-    def _quality(self, app, intents) -> None:
+    def _quality(self, state, report, intents) -> None:
         if not self._header("Quality", "quality"):
             return
-        stats, status = app.stats, app.scheduler.status
-        imgui.text(f"frame {stats.frame_ms:.1f} ms (fractal {stats.render_ms:.1f} ms, "
-                   f"budget {app.scheduler.budget_s * 1000:.0f} ms)")
-        imgui.text(f"drawing {status.resolution[0]}x{status.resolution[1]} of the area's {app.area_size[0]}x"
-                   f"{app.area_size[1]}")
-        imgui.text_colored(DIM, f"programs compiled: {app.renderer.compilations}")
-        changed, budget = imgui.slider_float(fit_label("frame budget ms"), app.frame_budget_s * 1000.0, 5.0, 500.0,
+        status, (w, h) = report.status, report.area_size
+        imgui.text(f"frame {report.frame_ms:.1f} ms (fractal {report.render_ms:.1f} ms, "
+                   f"budget {report.budget_s * 1000:.0f} ms)")
+        imgui.text(f"drawing {status.resolution[0]}x{status.resolution[1]} of the area's {w}x{h}")
+        imgui.text_colored(DIM, f"programs compiled: {report.compilations}")
+        changed, budget = imgui.slider_float(fit_label("frame budget ms"), state.tuning.frame_budget_s * 1000.0, 5.0, 500.0,
                                              "%.0f", int(imgui.SliderFlags_.logarithmic))
         self.widgets.record("explorer.budget")
         if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
             imgui.set_tooltip("Frame time to hold while moving: the preview resolution is chosen so that\n"
                               "the fractal's draws fit what the panel and the window leave of it")
         if changed:
-            intents.append(("budget_ms", budget))
-        changed, samples = imgui.slider_int(fit_label("samples when still"), app.still_samples, 1, 64)
+            intents.append(do.SetFrameBudget(budget))
+        changed, samples = imgui.slider_int(fit_label("samples when still"), state.tuning.still_samples, 1, 64)
         self.widgets.record("explorer.still_samples")
         if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
             imgui.set_tooltip("Jittered passes accumulated once the view is still (at least the scene's aa)")
         if changed:
-            intents.append(("still_samples", samples))
-        self._params(section_params("quality"), app.shown.quality, ("quality",), intents)
+            intents.append(do.SetStillSamples(samples))
+        self._params(section_params("quality"), state.shown.quality, ("quality",), intents)
 
-    def _files(self, app, intents) -> None:
+    def _files(self, state, report, intents) -> None:
         if not self._header("Files and screenshots", "files"):
             return
-        fields = self.fields
-        fields.open_path, entered = self.widgets.path_field("##open", fields.open_path, "field.open")
+        fields, jobs = state.fields, state.jobs
+        open_path, entered = self.widgets.path_field("##open", fields.open_path, "field.open")
+        if open_path != fields.open_path:
+            intents.append(do.EditField("open_path", open_path))
         beside(button_width("Open"))
         if self.widgets.button("Open", "button.open", "A .toml scene or a fractalview PNG (or drop one on the window)") \
                 or entered:
-            intents.append(("open", fields.open_path))
-        fields.save_path = self.widgets.text_field("##save", fields.save_path, "field.save")
+            intents.append(do.Open(open_path))
+        save_path = self.widgets.text_field("##save", fields.save_path, "field.save")
+        if save_path != fields.save_path:
+            intents.append(do.EditField("save_path", save_path))
         beside(button_width("Save scene"))
         if self.widgets.button("Save scene", "button.save", "Ctrl+S"):
-            intents.append(("save", fields.save_path, fields.overwrite))
-        _, fields.overwrite = imgui.checkbox("replace an existing file", fields.overwrite)
-        self.browser.dialog_buttons(self, app, intents)
+            intents.append(do.Save(save_path, fields.overwrite))
+        changed, overwrite = imgui.checkbox("replace an existing file", fields.overwrite)
+        if changed:
+            intents.append(do.EditField("overwrite", overwrite))
+        self.browser.dialog_buttons(self, state, intents)
         imgui.separator_text("Screenshot")
         imgui.text("size")
         for scale in SCALES:
             imgui.same_line()
-            if imgui.radio_button(f"{scale}x##shot", fields.scale == scale):
-                fields.scale = scale
+            if imgui.radio_button(f"{scale}x##shot", fields.scale == scale) and scale != fields.scale:
+                intents.append(do.EditField("scale", scale))
             self.widgets.record(f"shot.{scale}x")
-        w, h = app.area_size
-        imgui.text_colored(DIM, f"{w * fields.scale}x{h * fields.scale}, {app.samples} sample{'s' if app.samples != 1 else ''}, "
-                                f"into {app.settings.screenshots}/")
+        w, h = report.area_size
+        samples = state.samples
+        imgui.text_colored(DIM, f"{w * fields.scale}x{h * fields.scale}, {samples} sample{'s' if samples != 1 else ''}, "
+                                f"into {state.settings.screenshots}/")
         if self.widgets.button("Save screenshot (P)", "button.screenshot2"):
-            intents.append(("screenshot", fields.scale))
-        if app.screenshot is not None:
-            imgui.progress_bar(app.screenshot.progress)
-        if app.last_screenshot:
+            intents.append(do.Screenshot(fields.scale))
+        if jobs.screenshot is not None:
+            imgui.progress_bar(jobs.screenshot.progress)
+        if jobs.last_screenshot:
             imgui.push_text_wrap_pos(0.0)
-            imgui.text_colored(GREEN, f"wrote {app.last_screenshot}")
+            imgui.text_colored(GREEN, f"wrote {jobs.last_screenshot}")
             imgui.pop_text_wrap_pos()
-        render_panel.draw(self.widgets, app, self.render_choices, (w * fields.scale, h * fields.scale), intents)
+        render_panel.draw(self.widgets, state, self.render_choices, (w * fields.scale, h * fields.scale), intents)
 
     def _header(self, label: str, widget_id: str, flags: int = 0) -> bool:
         is_open = imgui.collapsing_header(f"{label}##{widget_id}", flags)
@@ -314,8 +303,5 @@ class Panel:
                 with track_coloured(self._state(path)):
                     changed, value = self.widgets.param(param, values[param.key], path)
                 if changed:
-                    intents.append(("set", where, param.key, value))
+                    intents.append(do.SetValue(where, param.key, value))
 
-
-def _cost(app, name: str) -> str:
-    return app.effect_costs.shown(name)

@@ -10,6 +10,7 @@ from imgui_bundle import imgui
 
 from ..model.presets import presets
 from ..outputs import passes
+from . import intents as do
 from .file_render import FORMATS, Order
 from .style import DIM, GREEN
 from .widgets import flow_checkboxes
@@ -27,7 +28,7 @@ class RenderChoices:
         return Order(size, self.quality, self.format, tuple(p for p in passes.PASSES if p in self.passes))
 
 
-def draw(widgets, app, choices: RenderChoices, size: tuple[int, int], intents: list) -> None:
+def draw(widgets, state, choices: RenderChoices, size: tuple[int, int], intents: list) -> None:
     imgui.separator_text("Render to file")
     for key, same in zip(FORMATS, flow_checkboxes([LABELS[key] for key in FORMATS])):  # a radio button is as wide
         if same:
@@ -53,21 +54,21 @@ def draw(widgets, app, choices: RenderChoices, size: tuple[int, int], intents: l
             widgets.record(f"render.pass.{name}")
             if changed:
                 choices.passes = [p for p in choices.passes if p != name] + ([name] if on else [])
-    job = app.file_render
+    job = state.jobs.file_render
     if job is None:
         if widgets.button("Render to file", "button.render", "As `fractalview render` does, in a process of its "
                           "own: the window goes on meanwhile"):
-            intents.append(("render_file", choices.order(size)))
+            intents.append(do.RenderToFile(choices.order(size)))
         imgui.push_text_wrap_pos(0.0)
-        imgui.text_colored(DIM, f"{size[0]}x{size[1]}, into {app.settings.screenshots}/")
+        imgui.text_colored(DIM, f"{size[0]}x{size[1]}, into {state.settings.screenshots}/")
         imgui.pop_text_wrap_pos()
     else:
         imgui.progress_bar(job.progress(), imgui.ImVec2(imgui.calc_item_width(), 0),
                            f"{job.order.quality} {job.seconds:.0f} s")
         imgui.same_line()
         if widgets.button("Cancel##render", "button.render_cancel"):
-            intents.append(("render_cancel",))
-    if app.last_render:
+            intents.append(do.CancelRender())
+    if state.jobs.last_render:
         imgui.push_text_wrap_pos(0.0)
-        imgui.text_colored(GREEN, app.last_render)
+        imgui.text_colored(GREEN, state.jobs.last_render)
         imgui.pop_text_wrap_pos()

@@ -1,8 +1,8 @@
 """The panel's scene browser: a "Scenes" section with every shipped scene as a thumbnail to click
 (scene_list.py: the gallery's picture, else a placeholder), the files opened lately (recent_files.py),
 and, for the Files section, the desktop's open and save dialogs (file_dialogs.py). What the user picks
-goes back as the panel's own intents, ("open", path) and ("save", path, overwrite), so a scene opened
-here is opened exactly as one typed into the path field.
+goes back as the panel's own intents, Open and Save, so a scene opened here is opened exactly as one
+typed into the path field (asking first over unsaved edits).
 
 Widgets in the UI map: header.scenes, scene.NAME (a scene's thumbnail), recent[i], button.open_dialog,
 button.save_dialog."""
@@ -13,6 +13,7 @@ from pathlib import Path
 
 from imgui_bundle import imgui
 
+from . import intents as do
 from .file_dialogs import FileDialogs
 from .scene_list import SceneEntry, shipped_scenes
 from .style import DIM
@@ -34,7 +35,7 @@ class Thumbnails:
         self._budget = LOADS_PER_FRAME
 
     def get(self, ctx, path: Path | None):
-        if path is None or path in self._broken:
+        if ctx is None or path is None or path in self._broken:  # no context: a panel drawn in a test
             return None
         if path not in self._textures and self._budget > 0:
             self._budget -= 1
@@ -54,23 +55,24 @@ def _texture(ctx, path: Path):
 
 
 class SceneBrowser:
-    def __init__(self):
+    def __init__(self, ctx=None):
+        self.ctx = ctx  # the thumbnails' textures are made in it
         self.thumbnails = Thumbnails()
         self.dialogs = FileDialogs()
         self._entries: list[SceneEntry] | None = None
 
-    def draw(self, panel, app, intents: list[tuple]) -> None:
+    def draw(self, panel, state, intents: list) -> None:
         """The "Scenes" section (closed at first). Called every frame the panel shows, open or not, so an
         answered dialog is picked up wherever the panel is scrolled."""
-        self._answer(panel, intents)
+        self._answer(state, intents)
         if not panel._header("Scenes", "scenes"):
             return
         if self._entries is None:
             self._entries = shipped_scenes()
         self.thumbnails.new_frame()
-        self._grid(panel, app, intents)
+        self._grid(panel, intents)
         imgui.separator_text("Recent files")
-        recent = app.recent.existing()
+        recent = state.recent.existing()
         if not recent:
             imgui.text_colored(DIM, "none yet: what you open is listed here")
         for i, path in enumerate(recent):
@@ -79,9 +81,9 @@ class SceneBrowser:
             if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
                 imgui.set_tooltip(str(path))
             if chosen:
-                intents.append(("open", str(path)))
+                intents.append(do.Open(str(path)))
 
-    def _grid(self, panel, app, intents) -> None:
+    def _grid(self, panel, intents) -> None:
         style = imgui.get_style()
         cell = THUMBNAIL[0] + 2 * style.frame_padding.x
         per_row = max(1, int((imgui.get_content_region_avail().x + style.item_spacing.x) // (cell + style.item_spacing.x)))
@@ -89,7 +91,7 @@ class SceneBrowser:
             if i % per_row:
                 imgui.same_line()
             imgui.begin_group()
-            texture = self.thumbnails.get(app.ctx, entry.thumbnail)
+            texture = self.thumbnails.get(self.ctx, entry.thumbnail)
             size = imgui.ImVec2(*THUMBNAIL)
             if texture is not None:
                 clicked = imgui.image_button(f"##scene.{entry.name}", imgui.ImTextureRef(texture.glo), size)
@@ -102,18 +104,18 @@ class SceneBrowser:
             imgui.text_colored(DIM, _fitted(entry.name, cell))
             imgui.end_group()
             if clicked:
-                intents.append(("open", str(entry.path)))
+                intents.append(do.Open(str(entry.path)))
 
-    def dialog_buttons(self, panel, app, intents: list[tuple]) -> None:
+    def dialog_buttons(self, panel, state, intents: list) -> None:
         """Open... and Save as... for the Files section, or the one line saying why there are none."""
         dialogs = self.dialogs
         imgui.begin_disabled(not dialogs.helper or dialogs.busy)
         if panel.widgets.button("Open a file...", "button.open_dialog", "The desktop's file dialog"):
-            dialogs.open(_folder_of(app.source))
+            dialogs.open(_folder_of(state.source))
         beside(button_width("Save as..."))
         if panel.widgets.button("Save as...", "button.save_dialog",
                                 "The desktop's file dialog; replacing a file still needs the tick below"):
-            dialogs.save(panel.fields.save_path)
+            dialogs.save(state.fields.save_path)
         imgui.end_disabled()
         if dialogs.missing:
             imgui.push_text_wrap_pos(0.0)  # the panel's width, however narrow
@@ -121,17 +123,17 @@ class SceneBrowser:
             imgui.pop_text_wrap_pos()
             panel.widgets.record("dialogs.missing")
 
-    def _answer(self, panel, intents) -> None:
+    def _answer(self, state, intents) -> None:
         answered = self.dialogs.poll()
         if answered is None:
             return
         verb, path = answered
         if verb == "open":
-            panel.fields.open_path = path
-            intents.append(("open", path))
+            state.fields.open_path = path
+            intents.append(do.Open(path))
         else:
-            panel.fields.save_path = path
-            intents.append(("save", path, panel.fields.overwrite))
+            state.fields.save_path = path
+            intents.append(do.Save(path, state.fields.overwrite))
 
 
 def _tooltip(text: str) -> None:

@@ -2,11 +2,9 @@
 
 Edits arrive continuously (a slider drag, a flight), so the app does not push every frame: it calls
 `settle` each frame and an edit becomes one step of history once the scene has stopped changing and
-nothing is being held (no key, no drag). A drag of a slider or a flight is then one undo step.
-An edit is a step of its own, or undoing what follows would take both back, when a gesture starts
-before it had its quiet moment (a key set with I, then at once a flight), and when it stood for the
-quiet time with something held and then gave way (a key set, then a flight of a keyed camera, which
-changes the scene only as it ends, in the frame that lets go of the key).
+nothing is being held (no key, no drag). A gesture is one step from press to release, whatever pauses
+it has in the middle: nothing is pushed while something is held. What changed before a gesture starts
+is a step of its own (a key set with I, then at once a flight), or undoing the gesture would take both.
 """
 
 from __future__ import annotations
@@ -24,7 +22,6 @@ class UndoStack(Generic[T]):
         self.limit = limit
         self._pending: T | None = None
         self._pending_since = 0.0
-        self._pending_frames = 0  # the settles since it came that saw it unchanged
         self._busy = False  # whether a gesture was going on at the last settle
 
     def push(self, state: T) -> bool:
@@ -41,17 +38,14 @@ class UndoStack(Generic[T]):
     def settle(self, state: T, now: float, busy: bool, quiet_s: float = 0.3) -> bool:
         """Push `state` once it has stayed the same for `quiet_s` with nothing held. True if pushed."""
         starting, self._busy = busy and not self._busy, busy
-        pending, stood = self._pending, now - self._pending_since
-        stood_still = self._pending_frames >= 1 and stood >= quiet_s  # not a drag's value of one (slow) frame
-        if pending is not None and pending != state and (starting or stood_still):
-            self.push(pending)  # what came before is a step of its own
+        if starting and self._pending is not None:
+            self.push(self._pending)  # what came before the gesture is a step of its own
         if state == self.current:
             self._pending = None
             return False
         if self._pending is None or state != self._pending:
-            self._pending, self._pending_since, self._pending_frames = state, now, 0
+            self._pending, self._pending_since = state, now
             return False
-        self._pending_frames += 1
         if busy or now - self._pending_since < quiet_s:
             return False
         return self.push(state)

@@ -1,0 +1,177 @@
+"""The explorer's flows without a window: intents applied to the state by the reducer, and the real
+panel drawn in headless imgui frames and clicked (panel_frames.py). Each flow here once needed Xvfb."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import fractalview
+from fractalview.explorer import input as explorer_input
+from fractalview.explorer import intents as do
+from fractalview.explorer.camera_controller import Movement
+from fractalview.explorer.confirm import CANCEL, OPEN, OPEN_ANYWAY, QUIT, SAVE
+from fractalview.explorer.input import FrameInput, Press
+from conftest import ROOT, scene_of
+from panel_frames import Explorer
+
+MENGER = str(ROOT / "scenes" / "menger.toml")
+
+
+@pytest.fixture
+def explorer(tmp_path):
+    made = []
+
+    def make(name="mandelbulb", source=None):
+        made.append(Explorer(scene_of(name), tmp_path, source))
+        return made[-1]
+
+    yield make
+    for one in made:
+        one.close()
+
+
+def test_an_edit_is_one_undo_step_and_redo_brings_it_back(explorer):
+    app = explorer()
+    before = app.state.scene
+    app.apply(do.SetValue(("params",), "power", 6.5))
+    assert app.state.scene.params["power"] == 6.5 and app.state.unsaved() == ["parameters"]
+    app.apply(do.Undo())
+    assert app.state.scene == before and app.state.messages.said == "undone"
+    app.apply(do.Redo())
+    assert app.state.scene.params["power"] == 6.5
+
+
+def test_a_bad_value_is_said_and_changes_nothing(explorer):
+    app = explorer()
+    before = app.state.scene
+    app.apply(do.SetValue(("params",), "power", 99.0))
+    assert app.state.scene == before
+    assert "power" in app.state.messages.load_problem and "above the maximum" in app.state.messages.load_problem
+    app.apply(do.SetValue(("params",), "power", 7.0))  # the next good edit clears it
+    assert app.state.messages.load_problem == ""
+
+
+def test_opening_over_unsaved_edits_asks_first_and_cancel_keeps_them(explorer):
+    app = explorer()
+    app.apply(do.SetValue(("params",), "power", 6.5))
+    edited = app.state.scene
+    app.apply(do.Open(MENGER))
+    assert app.state.confirm.pending.kind == OPEN and app.state.scene == edited  # nothing lost yet
+    app.apply(do.Answer(CANCEL))
+    assert app.state.confirm.pending is None and app.state.scene == edited
+    app.apply(do.Open(MENGER), do.Answer(OPEN_ANYWAY))
+    assert app.state.scene.fractal == "menger" and app.state.source == MENGER and app.state.unsaved() == []
+    app.apply(do.Undo())  # the edits put aside come back
+    assert app.state.scene == edited
+
+
+def test_save_then_open_writes_the_edits_first(explorer, tmp_path):
+    app = explorer()
+    target = tmp_path / "kept.toml"
+    app.apply(do.EditField("save_path", str(target)), do.SetValue(("params",), "power", 6.5), do.Open(MENGER),
+              do.Answer(SAVE))
+    assert fractalview.load_scene(target).params["power"] == 6.5
+    assert app.state.scene.fractal == "menger"
+
+
+def test_a_broken_file_is_refused_before_asking(explorer, tmp_path):
+    app = explorer()
+    app.apply(do.SetValue(("params",), "power", 6.5))
+    broken = tmp_path / "broken.toml"
+    broken.write_text('fractal = "mandelbulb"\n[params]\npower = 99\n')
+    app.apply(do.Open(str(broken)))
+    assert app.state.confirm.pending is None and str(broken) in app.state.messages.load_problem
+    assert app.state.scene.params["power"] == 6.5
+
+
+def test_quitting_asks_only_with_unsaved_changes(explorer):
+    app = explorer()
+    app.apply(do.Quit())
+    assert app.state.quit
+    app = explorer()
+    app.apply(do.SetEffect("ao", "ao" not in app.state.scene.effects), do.Quit())
+    assert not app.state.quit and app.state.confirm.pending.kind == QUIT
+    app.apply(do.Answer("Quit"))
+    assert app.state.quit
+
+
+def test_a_screenshot_takes_the_finished_picture_or_renders_over_frames(explorer, tmp_path):
+    app = explorer()
+    app.apply(do.Screenshot(2))
+    job = app.state.jobs.screenshot
+    assert job is not None and "rendering a 128x72 screenshot" in app.state.messages.said
+    app.apply(do.Screenshot(1))
+    assert app.state.messages.said == "a screenshot is already being rendered"
+    app.apply(do.ScreenshotRendered(np.full((72, 128, 3), 0.5, np.float32), job.scene))
+    assert app.state.jobs.screenshot is None and app.state.jobs.last_screenshot.endswith(".png")
+    app.world.picture = np.full((36, 64, 3), 0.25, np.float32)
+    app.apply(do.Screenshot(1))
+    assert app.state.jobs.screenshot is None and len(list((tmp_path / "shots").glob("*.png"))) == 2
+
+
+def test_the_timeline_from_a_still_scene(explorer):
+    app = explorer()
+    app.apply(do.Animate())
+    assert app.state.scene.animation is not None
+    app.apply(do.SetValue(("params",), "power", 7.0), do.SetKey(), do.Seek(2.0),
+              do.SetValue(("params",), "power", 6.0), do.SetKey())
+    assert app.state.timeline.key_times(app.state.scene) == [0.0, 2.0]
+    app.apply(do.StepToKey(-1))
+    assert app.state.timeline.time == 0.0 and app.state.shown.params["power"] == 7.0
+    app.apply(do.StepToKey(1))
+    assert app.state.timeline.time == 2.0 and app.state.shown.params["power"] == 6.0
+
+
+def test_keys_mouse_and_drops_become_intents(explorer):
+    app = explorer()
+    frame = FrameInput(Movement(forward=1.0), False, (4.0, 0.0), 1.0,
+                       [Press(__import__("glfw").KEY_Z, True, False)], ["/a.toml", "/b.toml"], True)
+    asked = explorer_input.intents(frame, app.state, 0.02, 300)
+    assert asked == [do.Undo(), do.Open("/a.toml"), do.Move(Movement(forward=1.0), 0.02, False),
+                     do.Look(4.0, 0.0, 300), do.SpeedStep(1.0)]
+    before = app.state.scene.camera
+    app.apply(do.Move(Movement(forward=1.0), 0.1, False))
+    assert app.state.scene.camera["position"] != before["position"]
+
+
+# --- the panel itself, clicked -----------------------------------------------------------------------------
+
+
+def test_the_panel_undo_button_undoes(explorer):
+    app = explorer()
+    app.apply(do.SetValue(("params",), "power", 6.5))
+    assert do.Undo() in app.click("button.undo")
+    assert app.state.scene.params["power"] == scene_of("mandelbulb").params["power"]
+
+
+def test_a_scene_picked_in_the_browser_asks_before_losing_edits(explorer):
+    app = explorer()
+    app.click("header.scenes")
+    app.apply(do.SetValue(("params",), "power", 6.5))
+    assert do.Open(MENGER) in app.click("scene.menger")
+    assert app.state.confirm.pending.kind == OPEN
+    assert "confirm.open" in app.widgets() and "confirm.cancel" in app.widgets()
+    app.click("confirm.open")
+    assert app.state.scene.fractal == "menger" and app.state.confirm.pending is None
+
+
+def test_saving_from_the_files_section(explorer, tmp_path):
+    app = explorer()
+    target = tmp_path / "typed.toml"
+    app.click("header.files")
+    app.apply(do.EditField("save_path", str(target)))
+    assert do.Save(str(target), False) in app.click("button.save")
+    assert target.exists() and app.state.unsaved() == []
+    app.apply(do.SetValue(("params",), "power", 6.5))
+    app.click("button.save")  # the file is there now: asked before replacing it
+    assert app.state.confirm.pending.kind == "overwrite"
+    app.click("confirm.overwrite")
+    assert fractalview.load_scene(target).params["power"] == 6.5
+
+
+def test_switching_fractal_from_the_list(explorer):
+    app = explorer()
+    app.click("fractal")
+    assert do.SwitchFractal("menger", False) in app.click("fractal.menger")
+    assert app.state.scene.fractal == "menger" and "params.scale" in (app.frame() or app.widgets())
