@@ -44,11 +44,20 @@ bench: $(STAMP)
 	$(BIN)/fractalview bench zoom
 	$(BIN)/fractalview bench scale
 
-# Every scene in scenes/ rendered into docs/gallery/ at the final preset (shown in the README)
+# Every scene in scenes/ rendered into docs/gallery/ at the final preset (the README's pictures and the
+# explorer's scene browser's thumbnails). An animated scene (an [animation] table) is its frame at t=0,
+# which the explorer opens it at: its keys and tracks move it off the scene's plain values
 gallery: $(STAMP)
 	mkdir -p docs/gallery
 	for scene in scenes/*.toml; do \
-	  $(BIN)/fractalview render $$scene -o docs/gallery/$$(basename $$scene .toml).png --size 640x360 --quality final --overwrite || exit 1; \
+	  name=$$(basename $$scene .toml); \
+	  if grep -q '^\[animation\]' $$scene; then \
+	    rm -rf build/gallery/$$name && mkdir -p build/gallery && \
+	    $(BIN)/fractalview animate $$scene -o build/gallery/$$name/ --frames 0:1 --size 640x360 --quality final && \
+	    cp build/gallery/$$name/frame_00000.png docs/gallery/$$name.png || exit 1; \
+	  else \
+	    $(BIN)/fractalview render $$scene -o docs/gallery/$$name.png --size 640x360 --quality final --overwrite || exit 1; \
+	  fi; \
 	done
 
 # The README's clip: the Menger orbit as a GIF under 2 MB (256x144, 12 fps, draft quality)
