@@ -1,21 +1,24 @@
-"""The panel's scene browser: a "Scenes" section with every shipped scene as a thumbnail to click
-(scene_list.py: the gallery's picture, else a placeholder), the files opened lately (recent_files.py),
+"""The panel's scene browser: a "Scenes" section with every shipped scene as a thumbnail to click, its
+whole name under it in as many lines as it takes (scene_list.py: the gallery's picture, else a
+placeholder; the name's lines), the files opened lately (recent_files.py),
 and, for the Files section, the desktop's open and save dialogs (file_dialogs.py). What the user picks
 goes back as the panel's own intents, Open and Save, so a scene opened here is opened exactly as one
 typed into the path field (asking first over unsaved edits).
 
-Widgets in the UI map: header.scenes, scene.NAME (a scene's thumbnail), recent[i], button.open_dialog,
-button.save_dialog."""
+Widgets in the UI map: header.scenes, scene.NAME (a scene's thumbnail), scene.NAME.cell (the thumbnail
+and its name), recent[i], button.open_dialog, button.save_dialog. What each cell showed in the last frame
+is kept in SceneBrowser.drawn, for the tests: the map holds rectangles, not text."""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 
 from imgui_bundle import imgui
 
 from . import intents as do
 from .file_dialogs import FileDialogs
-from .scene_list import SceneEntry, shipped_scenes
+from .scene_list import SceneEntry, label_lines, shipped_scenes
 from .style import DIM
 from .widgets import beside, button_width
 
@@ -46,6 +49,13 @@ class Thumbnails:
         return self._textures.get(path)
 
 
+@dataclass(frozen=True)
+class DrawnCell:
+    """What a scene's cell showed: its picture or the placeholder, and the lines of its name."""
+    picture: bool
+    label: tuple[str, ...]
+
+
 def _texture(ctx, path: Path):
     from PIL import Image
 
@@ -60,6 +70,8 @@ class SceneBrowser:
         self.thumbnails = Thumbnails()
         self.dialogs = FileDialogs()
         self._entries: list[SceneEntry] | None = None
+        self._labels: dict[tuple[str, float], list[str]] = {}  # (name, cell width): its lines, laid out once
+        self.drawn: dict[str, DrawnCell] = {}  # by scene name, as the last frame drew the grid
 
     def draw(self, panel, state, intents: list) -> None:
         """The "Scenes" section (closed at first). Called every frame the panel shows, open or not, so an
@@ -87,9 +99,11 @@ class SceneBrowser:
         style = imgui.get_style()
         cell = THUMBNAIL[0] + 2 * style.frame_padding.x
         per_row = max(1, int((imgui.get_content_region_avail().x + style.item_spacing.x) // (cell + style.item_spacing.x)))
+        labels = [self._label(entry.name, cell) for entry in self._entries]
         for i, entry in enumerate(self._entries):
             if i % per_row:
                 imgui.same_line()
+            row = labels[i - i % per_row:i - i % per_row + per_row]
             imgui.begin_group()
             texture = self.thumbnails.get(self.ctx, entry.thumbnail)
             size = imgui.ImVec2(*THUMBNAIL)
@@ -100,11 +114,19 @@ class SceneBrowser:
                                        imgui.ImVec2(cell, THUMBNAIL[1] + 2 * style.frame_padding.y))
             panel.widgets.record(f"scene.{entry.name}")
             if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
-                _tooltip(f"{entry.name}\n{entry.about}\n{entry.path}" if entry.about else str(entry.path))
-            imgui.text_colored(DIM, _fitted(entry.name, cell))
+                _tooltip(tooltip_text(entry))
+            _label_under(labels[i], max(len(lines) for lines in row), cell)
             imgui.end_group()
+            panel.widgets.record(f"scene.{entry.name}.cell")
+            self.drawn[entry.name] = DrawnCell(texture is not None, tuple(labels[i]))
             if clicked:
                 intents.append(do.Open(str(entry.path)))
+
+    def _label(self, name: str, width: float) -> list[str]:
+        key = (name, width)
+        if key not in self._labels:
+            self._labels[key] = label_lines(name, width, lambda text: imgui.calc_text_size(text).x)
+        return self._labels[key]
 
     def dialog_buttons(self, panel, state, intents: list) -> None:
         """Open... and Save as... for the Files section, or the one line saying why there are none."""
@@ -145,13 +167,18 @@ def _tooltip(text: str) -> None:
     imgui.end_tooltip()
 
 
-def _fitted(text: str, width: float) -> str:
-    """`text`, cut with an ellipsis to fit `width` pixels (the whole name is in the tooltip)."""
-    if imgui.calc_text_size(text).x <= width:
-        return text
-    while text and imgui.calc_text_size(text + "...").x > width:
-        text = text[:-1]
-    return text + "..."
+def tooltip_text(entry: SceneEntry) -> str:
+    """A thumbnail's tooltip: the scene's name, what its file says it shows (where it says), its path."""
+    return "\n".join(part for part in (entry.name, entry.about, str(entry.path)) if part)
+
+
+def _label_under(lines: list[str], row_lines: int, width: float) -> None:
+    """A name's lines under its thumbnail, and the room of the lines it lacks beside the row's longest,
+    so that the cells of a row are of one height."""
+    imgui.text_colored(DIM, "\n".join(lines))
+    short = row_lines - len(lines)
+    if short > 0:  # the text's own item spacing is already there: the room is the lines' height, less it
+        imgui.dummy(imgui.ImVec2(width, short * imgui.get_text_line_height() - imgui.get_style().item_spacing.y))
 
 
 def _folder_of(source: str | None) -> str:

@@ -1,16 +1,19 @@
 """The scenes the browser offers, without imgui: every shipped scene (any scenes/*.toml, hybrids and
 scenes of objects alike, whatever its name), its gallery picture where the checkout has one
-(docs/gallery/NAME.png; an installed wheel has none, and the browser draws a placeholder), and the
-opening comment of its file, which says what it shows."""
+(docs/gallery/NAME.png, the animated scenes' at t=0 too; an installed wheel has none, and the browser
+draws a placeholder), the opening comment of its file, which says what it shows, and its name laid out in
+lines under its thumbnail (whole, never cut: two scenes differ only at the end of a long name)."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Callable
 
 from ..library.paths import scenes_dir
 
 ABOUT_BYTES = 4096  # an opening comment is a few lines; the rest of the file is not read
+BREAKS = "_ -"      # a name's lines end after one of these where they can, so its words stay whole
 
 
 @dataclass(frozen=True)
@@ -52,3 +55,25 @@ def about(path: Path) -> str:
             break
         lines.append(line.lstrip("#").strip())
     return " ".join(part for part in lines if part)
+
+
+def label_lines(name: str, width: float, measure: Callable[[str], float]) -> list[str]:
+    """`name` in lines of at most `width` (as `measure` sizes a text): each line as long as fits, ending
+    after its last underscore, space or hyphen where it has one, else cut within the word. The lines
+    joined are the name, each break kept on the line before it ("hybrid_" / "mandelbox"), so nothing of
+    the name is lost; a line holds one character at least, however narrow `width`."""
+    lines = []
+    rest = name
+    while rest:
+        if measure(rest) <= width:
+            lines.append(rest)
+            break
+        fits = 1
+        while fits < len(rest) and measure(rest[:fits + 1]) <= width:
+            fits += 1
+        cut = max(rest.rfind(mark, 0, fits) for mark in BREAKS) + 1
+        if cut <= 0:
+            cut = fits
+        lines.append(rest[:cut])
+        rest = rest[cut:]
+    return lines
