@@ -13,7 +13,9 @@ uniform float u_fade;         // FADE_S
 out vec4 colour;
 void main() {
     vec2 at = gl_FragCoord.xy - vec2(u_origin);
-    vec2 p = clamp(at / u_size * u_preview_size, vec2(0.5), u_preview_size - 0.5);
+    // the preview holds a column and a row more than its image, past the top and right edges: blended
+    // with at its edges, as the linear blit that shows it while moving does
+    vec2 p = clamp(at / u_size * u_preview_size, vec2(0.5), min(u_preview_size + 0.5, u_size - 0.5));
     vec3 preview = texture(u_preview, p / u_size).rgb;
     vec4 a = u_accumulating ? texelFetch(u_accum, ivec2(at), 0) : vec4(0.0);
     float shown = a.a > 0.0 ? clamp((u_now - texelFetch(u_drawn_at, ivec2(at), 0).r) / u_fade, 0.0, 1.0) : 0.0;

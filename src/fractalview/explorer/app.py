@@ -38,11 +38,13 @@ from . import (  # noqa: E402
     wake,
 )
 from . import intents as do  # noqa: E402
+from .frame_parts import FrameParts  # noqa: E402
 from .input import Input, with_pad  # noqa: E402
 from .layout import arrange, viewport  # noqa: E402
 from .panel import Panel  # noqa: E402
 from .settings import Settings  # noqa: E402
 from .state import ExplorerState  # noqa: E402
+from .style import apply_style  # noqa: E402
 from .surface import distance_function  # noqa: E402
 from .view_report import ViewReport  # noqa: E402
 from .viewer import Stats, Viewer  # noqa: E402
@@ -58,6 +60,7 @@ class App:
         self._compile_shown = False  # this frame said "compiling": the next one compiles
         self._distance_for = None
         self._title = ""
+        self.parts = FrameParts()  # the last frame's, for the frame log
         self._frames_drawn = 0
         self._sleeping = False  # the loop waits for events and draws nothing (_asleep)
         self._woken = False  # something wants a frame drawn: the window was uncovered, a file changed
@@ -89,6 +92,7 @@ class App:
         self.renderer = Renderer(self.ctx)
         self.viewer = Viewer(self.ctx, self.renderer, self.settings.budget_s)
         imgui.create_context()
+        apply_style()
         imgui.get_io().set_ini_filename(None)
         self.backend = GlfwRenderer(self.window, attach_callbacks=False)
         self.input = Input(self.backend)
@@ -203,6 +207,7 @@ class App:
 
     def frame(self, now: float, dt: float) -> tuple[float, int]:
         state = self.state
+        parts = self.parts = FrameParts(self.ctx.finish if self.settings.frame_log else None)
         self.backend.process_inputs()
         imgui.new_frame()  # first: it decides whether the pointer is over the panel (Input.take)
         popups.close_on_escape_or_outside_click()  # before Input.take: the click that closes one counts
@@ -211,6 +216,7 @@ class App:
         for intent in input.intents(gathered, state, dt, self.layout.area.h):
             self.apply(intent)
         reducer.track_camera(state)
+        parts.lap("input")
         self.layout = arrange(self.window_size, self.panel.width, not state.panel_visible, status_bar.height())
         report = self.report()
         asked = self.panel.draw(state, report)
@@ -231,21 +237,27 @@ class App:
         if state.title != self._title:
             self._title = state.title
             glfw.set_window_title(self.window, self._title)
+        parts.lap("panel")
         render_s, jobs = 0.0, 0
         fb = self.framebuffer_size
         if fb[0] > 0 and fb[1] > 0:  # a minimised window has no framebuffer
             self.scheduler.budget_s = self.stats.draw_budget(state.tuning.frame_budget_s)
             x, y, w, h = self.area_viewport
             render_s, jobs = self._draw_fractal(now, (w, h))
+            parts.lap("fractal")
             self.view.present(fb, (x, y))
+            parts.lap("present")
         self._draw_status_bar()
         imgui.render()  # after the draws, so that the status bar tells what this frame did
         _ = self.ctx.error  # clear anything moderngl left, before PyOpenGL runs
         self.backend.render(imgui.get_draw_data())
+        parts.lap("imgui")
         glfw.swap_buffers(self.window)
+        parts.lap("swap")
         busy = gathered.holding or imgui.is_any_item_active()
         state.undo.settle(state.scene, now, busy)
         self._write_ui_map()
+        parts.lap("rest")
         return render_s, jobs
 
     def apply(self, intent: do.Intent) -> None:
@@ -296,7 +308,8 @@ class App:
         self.status_text = status_bar.status_text(
             self.scheduler.status, self.stats.frame_ms, self.area_size, drafting=self.drafting,
             compiling=self.programs.compiles(state.shown), measuring=measuring,
-            screenshot=shot.progress if shot else None, problems=self.problems(), message=state.messages.said)
+            screenshot=shot.progress if shot else None, problems=self.problems(), message=state.messages.said,
+            help_used=state.help_used)
         status_bar.draw(self.status_text, self.layout.status_bar, self.panel.widgets)
 
     # --- the viewer's parts ------------------------------------------------------------------------------
@@ -363,7 +376,8 @@ class App:
             "resolution": list(status.resolution), "samples": status.samples,
             "screenshot": self.state.jobs.screenshot is not None, "measuring": self.effect_costs.measuring,
             "costs_ms": {k: round(v, 2) for k, v in self.effect_costs.costs_ms.items()},
-            "problems": self.problems()}) + "\n")
+            "problems": self.problems(),
+            "parts_ms": {k: round(v, 2) for k, v in self.parts.ms.items()}}) + "\n")
 
     def _write_ui_map(self, asleep: bool = False) -> None:
         """asleep: written as the loop goes to sleep, with the last frame's state and no new frame. A

@@ -2,12 +2,15 @@
 put on the screen in the fractal area beside the panel.
 
     preview   an 8-bit texture of the fractal area's size; a preview job draws a reduced image into its
-              lower-left corner
+              lower-left corner, with one more column and row of the view beyond its edges, so that
+              scaling it up with linear filtering blends its edge pixels with what lies past them
     accum     a float texture of the area's size; tile jobs add their colour in place (alpha counts samples)
     display   8-bit, of the window's framebuffer's size, the picture at the area's place in it: accum / alpha
               where a pixel has samples, else the preview scaled up; recomposed only where this frame's
               draws landed, then copied to the window every frame (composing the whole window costs about
-              20 ms on llvmpipe; the copy about 1 ms, and it has no offset: hence the display's size)
+              20 ms on llvmpipe; the copy about 1 ms, and it has no offset: hence the display's size).
+              While only the preview is shown (moving), it is scaled up by a linear blit rather than
+              the present pass: 4.4 ms against 15 ms for a 900x690 area on llvmpipe (docs/explorer.md)
     drawn_at  a float texture of the area's size: when the first full-resolution pass reached each pixel.
               The picture fades from the preview to the refined pixels over FADE_S from then, rather than
               popping tile by tile (later passes change a pixel too little to be seen).
@@ -140,8 +143,11 @@ class GLView:
         self.ctx.disable(moderngl.BLEND)
         if job.kind == "preview":
             # marched at the area's own pixel footprint: a sparse sampling of the refined picture, whose
-            # surfaces it shows where they are (at its coarse pixels' footprint they swelled)
-            self.draw(pair, scene, job.image, job.region, self.preview_fbo, (0, 0), footprint_height=self.size[1])
+            # surfaces it shows where they are (at its coarse pixels' footprint they swelled); a column and
+            # a row more, past the right and top edges, for the scaling up to blend the edges with
+            x, y, w, h = job.region
+            self.draw(pair, scene, job.image, (x, y - 1, w + 1, h + 1), self.preview_fbo, (0, 0),
+                      footprint_height=self.size[1])
             self.preview_size = job.image
             if not self._accum_empty:  # what was accumulated belongs to another view
                 self.discard_accumulation()
@@ -184,7 +190,10 @@ class GLView:
         for box, _ in self._fading:
             self._touch(*box)  # composed again each frame until faded in (and once more, at full)
         self._fading = [(box, t) for box, t in self._fading if now - t < FADE_S]
-        if self._dirty is not None:
+        if self._dirty is not None and self._accum_empty and not self._fading:
+            self._dirty = None
+            _scaled_blit(self.preview_fbo, (0, 0, *self.preview_size), self.display_fbo, (*origin, *self.size))
+        elif self._dirty is not None:
             x0, y0, x1, y1 = self._dirty
             self._dirty = None
             self.display_fbo.use()
@@ -248,3 +257,16 @@ class GLView:
             self._tile_size = size
         self.ctx.disable(moderngl.BLEND)
         self.draw(pair, scene, image, region, self._tile_fbo, (0, 0), jitter, lens_sample=lens_sample)
+
+
+def _scaled_blit(source, src: tuple[int, int, int, int], target, dst: tuple[int, int, int, int]) -> None:
+    """Copy the rectangle (x, y, w, h) of `source` onto `dst` of `target`, scaled with linear filtering
+    (moderngl's copy_framebuffer does not scale)."""
+    from OpenGL import GL
+
+    GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, source.glo)
+    GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, target.glo)
+    sx, sy, sw, sh = src
+    dx, dy, dw, dh = dst
+    GL.glBlitFramebuffer(sx, sy, sx + sw, sy + sh, dx, dy, dx + dw, dy + dh, GL.GL_COLOR_BUFFER_BIT, GL.GL_LINEAR)
+    target.use()  # bound through moderngl again, which keeps track of what is bound

@@ -60,8 +60,8 @@ def about(path: Path) -> str:
 def label_lines(name: str, width: float, measure: Callable[[str], float]) -> list[str]:
     """`name` in lines of at most `width` (as `measure` sizes a text): each line as long as fits, ending
     after its last underscore, space or hyphen where it has one, else cut within the word. The lines
-    joined are the name, each break kept on the line before it ("hybrid_" / "mandelbox"), so nothing of
-    the name is lost; a line holds one character at least, however narrow `width`."""
+    joined are the name, each break kept on the line before it ("my_long_" / "scene"), so nothing of the
+    name is lost; a line holds one character at least, however narrow `width`."""
     lines = []
     rest = name
     while rest:
