@@ -10,6 +10,7 @@
     domain = [{ type = "repeat", spacing = [3, 3, 3] }]
     material = { base = [0.8, 0.2, 0.2], reflectivity = 0.5 }   # reflectivity: for the reflections effect
     hidden = false                   # a hidden object is not in the compiled program
+    name = "left wall"               # the user's label for it in the panel (any object or group)
 
 Every node's parameters are declared in its GLSL file (shaders/shapes, operators, deform, domain); the
 transform and the material are engine tables declared here. A problem names the object by its place in
@@ -28,7 +29,8 @@ from .tables import ReadOnly, SceneError, no_unknown, table
 
 TRANSFORM = Unit("section", "transform", "<engine>", "Where an object is: moved, rotated, scaled", params=(
     Param("position", "vec3", (0.0, 0.0, 0.0), -1e6, 1e6, help="Where the object's origin goes"),
-    Param("rotation", "vec3", (0.0, 0.0, 0.0), -360.0, 360.0, help="Degrees about x, then y, then z"),
+    Param("rotation", "vec3", (0.0, 0.0, 0.0), -360.0, 360.0, help="Degrees about x, then y, then z",
+          unit="degrees"),
     Param("scale", "float", 1.0, 1e-3, 1e3, help="Uniform scale"),
 ))
 MATERIAL = Unit("section", "material", "<engine>", "An object's colours (else the scene's [colouring])", params=(
@@ -39,7 +41,8 @@ MATERIAL = Unit("section", "material", "<engine>", "An object's colours (else th
           help="How much of a mirror it is, times a Fresnel term, with the reflections effect on (0: none)"),
 ))
 FORMULAS = ("fractal", "shape")  # what a leaf object is made of
-OBJECT_KEYS = FORMULAS + ("params", "transform", "op", "deform", "domain", "material", "hidden", "objects")
+OBJECT_KEYS = FORMULAS + ("params", "transform", "op", "deform", "domain", "material", "hidden", "objects", "name")
+MAX_LABEL = 64  # characters of an object's name: a label for a line of the panel, not a description
 DEFAULT_OP = "union"
 MAX_MODIFIERS = 4  # deformations, and domain operations, of one object: core/tree_node.glsl has slots for so many
 # OpenGL 3.3 promises 1024 uniform components to a fragment shader; the engine, the sections and the
@@ -63,7 +66,8 @@ class Modifier:
 
 @dataclass(frozen=True)
 class SceneObject:
-    """A leaf (kind "fractal" or "shape", with the file's name) or a group of objects (kind "group")."""
+    """A leaf (kind "fractal" or "shape", with the file's name) or a group of objects (kind "group");
+    `label` is the user's own name for it (the scene file's `name` key; "": none)."""
 
     kind: str
     name: str
@@ -76,6 +80,7 @@ class SceneObject:
     material: Mapping[str, Any] | None = None
     hidden: bool = False
     objects: tuple[SceneObject, ...] = ()
+    label: str = ""
 
     def __post_init__(self) -> None:
         for name in ("params", "transform", "op_params"):
@@ -86,7 +91,9 @@ class SceneObject:
             object.__setattr__(self, name, tuple(getattr(self, name)))
 
     def to_dict(self) -> dict[str, Any]:
-        out: dict[str, Any] = {self.kind: self.name} if self.kind in FORMULAS else {}
+        out: dict[str, Any] = {"name": self.label} if self.label else {}
+        if self.kind in FORMULAS:
+            out[self.kind] = self.name
         if self.kind in FORMULAS:
             out["params"] = _plain(self.params)
         out["transform"] = _plain(self.transform)
@@ -148,7 +155,20 @@ def _object(entry: Any, source: str, where: str, first: bool) -> SceneObject:
     return SceneObject(
         kind, name, params, table(entry, "transform", TRANSFORM.params, f"{source}: {where}"), op_name, op_params,
         _modifiers(entry.get("deform", []), "deform", source, where),
-        _modifiers(entry.get("domain", []), "domain", source, where), material, hidden, objects)
+        _modifiers(entry.get("domain", []), "domain", source, where), material, hidden, objects,
+        _label(entry["name"], source, where) if "name" in entry else "")
+
+
+def _label(given: Any, source: str, where: str) -> str:
+    """The `name` key: a label of 1 to MAX_LABEL printable characters (one line of the panel)."""
+    if not isinstance(given, str):
+        raise SceneError(f"{source}: {where} name: expected a string like \"left wall\", got {shown_value(given)}")
+    if not given or len(given) > MAX_LABEL:
+        raise SceneError(f"{source}: {where} name: expected 1 to {MAX_LABEL} characters, got {len(given)}")
+    if not given.isprintable():
+        raise SceneError(f"{source}: {where} name: expected printable characters (no tab, newline or control "
+                         f"character), got {shown_value(given)}")
+    return given
 
 
 def _no_other_operators_key(entry: Mapping[str, Any], known: tuple[str, ...], op_name: str,
