@@ -19,7 +19,7 @@
 // orbit.radius e, so a smooth iteration count is exactly that index and colours vary fibre by fibre.
 uniform int hopf_bands;     // @param min=1 max=8 default=3 group=Fibres "Latitude bands of base points on S2"
 uniform int hopf_count;     // @param min=1 max=32 default=10 group=Fibres "Base points (fibres) per band"
-uniform float hopf_spread;  // @param min=10 max=150 default=110 group=Fibres "Polar angle of the last band, degrees (the fibres grow without bound towards 180)"
+uniform float hopf_spread;  // @param min=10 max=150 default=110 group=Fibres unit=degrees "Polar angle of the last band, degrees (the fibres grow without bound towards 180)"
 uniform float hopf_phase;   // @param min=0 max=1 default=0.5 group=Fibres "Azimuth offset of each band from the one before, in fibre spacings"
 uniform float hopf_radius;  // @param min=0.005 max=0.25 default=0.05 group=Tubes "Tube radius"
 

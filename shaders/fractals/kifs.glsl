@@ -11,7 +11,7 @@ uniform int kifs_iterations;   // @param min=1 max=24 default=8 group=Shape "Ite
 uniform float kifs_scale;      // @param min=1.2 max=4 default=2.618 group=Shape "Scale per iteration"
 uniform vec3 kifs_offset;      // @param min=-2 max=2 default=0.526,0,0.851 group=Shape "Point the scaling is centred on (the default is a vertex of the fold set's polyhedron)"
 uniform float kifs_radius;     // @param min=0 max=2 default=1 group=Shape "Radius of the ball the last iterate must lie in"
-uniform vec3 kifs_rotation;    // @param min=-180 max=180 default=0,0,0 group=Twist "Rotation between fold and scale, degrees about x, y, z"
+uniform vec3 kifs_rotation;    // @param min=-180 max=180 default=0,0,0 group=Twist unit=degrees "Rotation between fold and scale, degrees about x, y, z"
 
 const float kifs_step_factor = 1.0;
 

@@ -5,7 +5,7 @@
 uniform int menger_iterations; // @param min=1 max=12 default=5 group=Shape "Levels of holes"
 uniform float menger_scale;    // @param min=1.5 max=4 default=3 group=Shape "Scale per iteration (3 is the classic sponge)"
 uniform vec3 menger_offset;    // @param min=0 max=2 default=1,1,1 group=Shape "Corner the scaling is centred on"
-uniform vec3 menger_rotation;  // @param min=-180 max=180 default=0,0,0 group=Twist "Rotation between iterations, degrees about x, y, z"
+uniform vec3 menger_rotation;  // @param min=-180 max=180 default=0,0,0 group=Twist unit=degrees "Rotation between iterations, degrees about x, y, z"
 
 const float menger_step_factor = 1.0;
 

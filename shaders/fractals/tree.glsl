@@ -11,11 +11,11 @@
 // Colouring: orbit.iterations is the level of the nearest branch (0 the trunk), not the iterations run
 // (every point runs them all), so colouring effects shade the tree by level.
 uniform int tree_iterations;        // @param min=1 max=16 default=9 group=Shape "Branching levels above the trunk"
-uniform float tree_angle;           // @param min=0 max=90 default=28 group=Shape "Angle between a branch and its parent, degrees"
+uniform float tree_angle;           // @param min=0 max=90 default=28 group=Shape unit=degrees "Angle between a branch and its parent, degrees"
 uniform float tree_length_ratio;    // @param min=0.3 max=0.9 default=0.72 group=Shape "Length of a branch over its parent's"
 uniform float tree_thickness_ratio; // @param min=0.3 max=1 default=0.62 group=Shape "Radius of a branch over its parent's"
 uniform float tree_thickness;       // @param min=0.005 max=0.3 default=0.07 group=Shape "Radius of the trunk (its length is 1)"
-uniform float tree_twist;           // @param min=0 max=180 default=90 group=Twist "Turn of each level's branching plane about the branch, degrees"
+uniform float tree_twist;           // @param min=0 max=180 default=90 group=Twist unit=degrees "Turn of each level's branching plane about the branch, degrees"
 
 const float tree_step_factor = 1.0;
 

@@ -5,6 +5,8 @@
     bool         checkbox
     choice       combo of the declared choices
     vec3         colour editor when the range is exactly [0, 1], else three sliders (or drag fields)
+    angle        (unit=degrees, float or vec3) a drag field, ANGLE_SPEED degrees a pixel within the range:
+                 a slider over 360 degrees turns several degrees a pixel, too coarse to place anything
 
 The declaration's help, range and default are the tooltip; right-click resets to the default. Each
 widget's screen rectangle is recorded under its id (for FRACTALVIEW_UI_MAP, which the tests read).
@@ -20,6 +22,8 @@ from imgui_bundle import imgui
 from ..library.declarations import Param
 
 FORMAT = "%.4g"
+ANGLE_SPEED = 0.25  # degrees a pixel of drag (Shift: faster, Alt: slower, as imgui's drags)
+ANGLE_FORMAT = "%.4g\u00b0"  # the default font has Latin-1, so the degree sign
 # a value's frame, as keyframe editors colour theirs: a key here, driven by a track, edited and not keyed
 TRACK_COLOURS = {"key": imgui.ImVec4(0.55, 0.5, 0.1, 0.9), "driven": imgui.ImVec4(0.2, 0.42, 0.2, 0.9),
                  "edited": imgui.ImVec4(0.62, 0.33, 0.08, 0.9)}
@@ -130,7 +134,9 @@ def track_coloured(state: str | None) -> Iterator[None]:
 def tooltip(param: Param) -> str:
     default = ", ".join(f"{v:g}" for v in param.default) if param.type == "vec3" else param.default
     lines = [f"{param.key}: {param.help}" if param.help else param.key, f"range {param.describe_range()}, default {default}"]
-    if param.type in ("float", "int", "vec3"):
+    if is_angle(param):
+        lines.append(f"drag: {ANGLE_SPEED:g} degrees a pixel; Ctrl+click to type a value; right-click to reset")
+    elif param.type in ("float", "int", "vec3"):
         lines.append("Ctrl+click to type a value; right-click to reset")
     else:
         lines.append("right-click to reset")
@@ -148,12 +154,28 @@ def _bounded(param: Param) -> bool:
     return param.min is not None and param.max is not None
 
 
+def is_angle(param: Param) -> bool:
+    """Declared in degrees (unit=degrees): dragged finely, not slid over its range."""
+    return param.unit == "degrees" and param.type in ("float", "vec3")
+
+
+def _angle(param: Param, value: Any, label: str) -> tuple[bool, Any]:
+    lo = param.min if param.min is not None else 0.0  # imgui's drags: min == max means unbounded
+    hi = param.max if param.max is not None else 0.0
+    flags = int(imgui.SliderFlags_.always_clamp) if _bounded(param) else 0
+    if param.type == "vec3":
+        return imgui.drag_float3(label, list(value), ANGLE_SPEED, lo, hi, ANGLE_FORMAT, flags)
+    return imgui.drag_float(label, float(value), ANGLE_SPEED, lo, hi, ANGLE_FORMAT, flags)
+
+
 def _widget(param: Param, value: Any, label: str) -> tuple[bool, Any]:
     if param.type == "bool":
         return imgui.checkbox(label, bool(value))
     if param.choices:
         changed, index = imgui.combo(label, param.choices.index(value), list(param.choices))
         return changed, param.choices[index]
+    if is_angle(param):
+        return _angle(param, value, label)
     if param.type == "vec3":
         if param.min == 0.0 and param.max == 1.0:
             return imgui.color_edit3(label, list(value), int(imgui.ColorEditFlags_.float))

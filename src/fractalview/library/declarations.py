@@ -1,6 +1,7 @@
 """Parameters are declared once, in the GLSL that uses them; this module reads those declarations.
 
     uniform float mandelbulb_power; // @param min=2 max=16 default=8 group=Shape "Exponent n"
+    uniform vec3 menger_rotation;   // @param min=-180 max=180 default=0,0,0 unit=degrees "Turn per iteration"
     // @option normals choices=tetra|central default=tetra "Normal estimator"
     // @fractal "Power-n Mandelbulb"            (a file's header; @effect, @section, @shape, @operator,
                                                 @deform, @domain and @light likewise)
@@ -8,7 +9,8 @@
 A @param is a uniform named PREFIX_KEY, where PREFIX is the file's unit (its stem, or a section's name) and
 KEY is the name a scene file uses. An @option is a compile-time choice: it becomes a #define
 PREFIX_KEY_CHOICE (upper case) and so selects code without a uniform. Types: float, int, bool, vec3,
-and int with choices= (an enumeration the scene spells by name).
+and int with choices= (an enumeration the scene spells by name). unit= says what a number measures
+(UNITS: degrees), so the panel can give an angle a fine drag rather than a slider over its whole range.
 """
 
 from __future__ import annotations
@@ -26,6 +28,7 @@ _PARAM = re.compile(r"^\s*uniform\s+(float|int|bool|vec3)\s+(\w+)\s*;\s*//\s*@pa
 _OPTION = re.compile(r"^\s*//\s*@option\s+(\w+)\b(.*)$")
 _HEADER = re.compile(r"^\s*//\s*@(fractal|effect|section|shape|operator|deform|domain|light)\b(.*)$")
 _FLOAT_MAX = sys.float_info.max
+UNITS = ("degrees",)  # what unit= may say
 
 
 class DeclarationError(Exception):
@@ -48,6 +51,7 @@ class Param:
     help: str = ""
     uniform: str | None = None  # None for an @option (a #define) or a renderer setting
     define_prefix: str | None = None  # for @option: NAME_ in #define NAME_CHOICE
+    unit: str = ""  # one of UNITS, or "" (a plain number)
 
     def check(self, value: Any) -> Any:
         """Return the value in canonical form (float, int, bool, tuple of 3 floats, str) or raise ValueProblem."""
@@ -161,12 +165,15 @@ def _attributes(rest: str, where: str) -> tuple[dict[str, str], str]:
 
 def _param(key: str, glsl_type: str, rest: str, where: str, **kw: Any) -> Param:
     attrs, help_text = _attributes(rest, where)
-    unknown = set(attrs) - {"min", "max", "default", "group", "choices"}
+    unknown = set(attrs) - {"min", "max", "default", "group", "choices", "unit"}
     if unknown:
         raise DeclarationError(f"{where}: unknown attribute(s) {sorted(unknown)}")
     if "default" not in attrs:
         raise DeclarationError(f"{where}: {key} has no default=")
     choices = tuple(attrs["choices"].split("|")) if "choices" in attrs else ()
+    unit = attrs.get("unit", "")
+    if unit and (unit not in UNITS or glsl_type not in ("float", "vec3")):
+        raise DeclarationError(f"{where}: unit={unit}: a float or vec3 may say unit={'|'.join(UNITS)}")
     if glsl_type == "choice" and not choices:
         raise DeclarationError(f"{where}: @option {key} needs choices=a|b")
     if choices and glsl_type not in ("int", "choice"):
@@ -182,7 +189,7 @@ def _param(key: str, glsl_type: str, rest: str, where: str, **kw: Any) -> Param:
         default = probe.check(_literal(attrs["default"], ptype))
     except (ValueProblem, ValueError) as exc:
         raise DeclarationError(f"{where}: default of {key}: {exc}") from None
-    return Param(key, ptype, default, lo, hi, choices, attrs.get("group", ""), help_text, **kw)
+    return Param(key, ptype, default, lo, hi, choices, attrs.get("group", ""), help_text, unit=unit, **kw)
 
 
 def _literal(text: str, ptype: str) -> Any:
