@@ -91,6 +91,11 @@ class OwnMaterial:
 
 
 @dataclass(frozen=True)
+class SelectObject:
+    path: str | None  # the object picked in the view or the panel; None: none
+
+
+@dataclass(frozen=True)
 class AddLight:
     kind: str
 
@@ -327,7 +332,7 @@ class RenderEnded:
 
 Intent = Union[
     SetValue, SwitchFractal, SetEffect, AddObject, RemoveObject, DuplicateObject, MoveObject, HideObject,
-    SetOperator, AddModifier, RemoveModifier, OwnMaterial, AddLight, RemoveLight, SetLightKind,
+    SetOperator, AddModifier, RemoveModifier, OwnMaterial, SelectObject, AddLight, RemoveLight, SetLightKind,
     Move, Look, SpeedStep, SetCameraMode, SetFlySpeed, StopAtSurface, ResetView, BackOut,
     SaveBookmark, GoToBookmark, GoToNumber, ForgetBookmark, Undo, Redo, SetFrameBudget, SetStillSamples,
     Open, Save, Answer, Screenshot, RenderToFile, CancelRender, EditField, ToggleHelp, TogglePanel, Quit,

@@ -84,6 +84,8 @@ def _apply(state: ExplorerState, intent: do.Intent, world: World) -> None:
             state.scene = object_edits.remove_modifier(state.scene, path, kind, index)
         case do.OwnMaterial(path, own):
             state.scene = object_edits.set_material(state.scene, path, own)
+        case do.SelectObject(path):
+            state.selected_object = path
         case do.AddLight(kind):
             state.scene = light_edits.add_light(state.scene, kind)
         case do.RemoveLight(index):

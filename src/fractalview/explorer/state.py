@@ -80,6 +80,7 @@ class ExplorerState:
     help_used: bool = False  # the status bar says H opens help until it has been opened once
     panel_visible: bool = True
     inside_solid: bool = False
+    selected_object: str | None = None  # an object's path (intents.SelectObject): highlighted in the panel
     camera_distance: float = math.nan
     tracked: Scene | None = None  # the scene camera_distance was measured in (reducer.track_camera)
     quit: bool = False
