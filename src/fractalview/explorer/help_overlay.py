@@ -1,6 +1,8 @@
 """The help overlay (H or ?): every key and mouse action, read from key_bindings.BINDINGS, in a window
-over the middle of the view (scrolling where the window is small). It is drawn whether or not the panel
-is (F1)."""
+over the middle of the view. It is sized from the window every frame, so it fits however small the
+window is or becomes: Close stays at its top, and the table under it scrolls where it does not fit.
+Its background is opaque (style.apply_style): the panel's labels must not show through its lines. It is
+drawn whether or not the panel is (F1); recorded in the UI map as help, help.close and help.table."""
 
 from __future__ import annotations
 
@@ -11,6 +13,8 @@ from .key_bindings import SECTIONS, listed
 
 TITLE = "Keys and mouse"
 KEY_COLOUR = imgui.ImVec4(1.0, 0.85, 0.45, 1.0)
+LARGEST = (720, 600)  # as large as it gets: the table reads in one glance at 1280x720
+MARGIN = 8  # between the overlay and the window's edges
 
 
 def draw(widgets, state, report) -> list:
@@ -19,10 +23,10 @@ def draw(widgets, state, report) -> list:
         return []
     width, height = report.window_size
     imgui.set_next_window_pos(imgui.ImVec2(width / 2, height / 2), imgui.Cond_.always, imgui.ImVec2(0.5, 0.5))
-    imgui.set_next_window_size(imgui.ImVec2(min(720, width - 16), min(600, height - 16)), imgui.Cond_.always)
-    imgui.set_next_window_bg_alpha(0.94)
+    imgui.set_next_window_size(imgui.ImVec2(*fitted(report.window_size)), imgui.Cond_.always)
     flags = imgui.WindowFlags_.no_collapse | imgui.WindowFlags_.no_saved_settings | imgui.WindowFlags_.no_resize
     imgui.begin(TITLE, None, int(flags))
+    imgui.internal.bring_window_to_display_front(imgui.internal.get_current_window())  # over the panel, clicked or not
     widgets.record_window("help")
     pressed = widgets.button("Close", "help.close", "H or ?")  # first: always in sight, however small the window
     imgui.same_line()
@@ -42,5 +46,11 @@ def draw(widgets, state, report) -> list:
                 imgui.table_next_column()
                 imgui.text_wrapped(binding.help)
         imgui.end_table()
+        widgets.record("help.table")
     imgui.end()
     return [do.ToggleHelp()] if pressed else []
+
+
+def fitted(window_size: tuple[int, int]) -> tuple[float, float]:
+    """The overlay's size in a window of this size: LARGEST, or the window less its margins."""
+    return tuple(float(max(1, min(largest, side - 2 * MARGIN))) for largest, side in zip(LARGEST, window_size))
