@@ -17,7 +17,7 @@ from fractalview.explorer.layout import (
     viewport,
 )
 from fractalview.explorer.progressive import Status
-from fractalview.explorer.status_bar import ELLIPSIS, fit, status_text
+from fractalview.explorer.status_bar import ELLIPSIS, HELP_HINT, fit, status_text
 from conftest import scene_of
 
 BAR = 46  # the status bar's height with imgui's default font and style
@@ -111,6 +111,18 @@ def test_a_problem_takes_the_note_line_with_all_of_it_in_the_detail():
     assert text.detail == "\n".join(problems)
     quiet = status_text(status("converged", 1.0, 4), 12, (914, 674), message="saved the scene")
     assert not quiet.problem and quiet.note == "saved the scene"
+
+
+def test_until_help_is_first_opened_the_note_says_how():
+    converged = status("converged", 1.0, 4)
+    first = status_text(converged, 12, (914, 674), help_used=False)
+    assert first.note == HELP_HINT and "H" in first.note and not first.problem
+    said = status_text(converged, 12, (914, 674), message="saved the scene", help_used=False)
+    assert said.note.startswith(HELP_HINT) and said.note.endswith("saved the scene")  # the hint first: never cut
+    assert status_text(converged, 12, (914, 674), help_used=True).note == ""
+    assert status_text(converged, 12, (914, 674), message="saved the scene", help_used=True).note == "saved the scene"
+    broken = status_text(converged, 12, (914, 674), problems=["a shader does not compile"], help_used=False)
+    assert broken.problem and broken.note == "a shader does not compile"  # in red, alone
 
 
 def test_fit_cuts_text_to_the_width_with_an_ellipsis():

@@ -4,7 +4,8 @@ never scrolls with the panel and a problem never pushes the panel's headers down
     state   the phase, the frame time, the resolution, the samples, and what is under way
             (compiling, measuring effect costs, a screenshot)
     note    a problem in red (a shader that does not compile, a scene that did not load), else the
-            latest message; cut to the bar's width with "...", the whole of it in a tooltip
+            latest message; cut to the bar's width with "...", the whole of it in a tooltip. Until
+            help has been opened once it starts with HELP_HINT: nothing else on the screen says H
 
 What it says is computed by status_text(), without imgui; draw() only puts it on the screen.
 It is drawn after the frame's draws, so that it tells what this frame did (converged, not 99%).
@@ -22,6 +23,7 @@ from .progressive import ANTIALIASING, CONVERGED, MOVING, REFINING, Status
 from .style import DIM, GREEN, RED
 
 SEPARATOR = "  |  "
+HELP_HINT = "H: help"  # first on the note line, so that a long message cuts its own end, not this
 ELLIPSIS = "..."  # the default font has no single-character ellipsis
 FLAGS = int(imgui.WindowFlags_.no_decoration | imgui.WindowFlags_.no_move | imgui.WindowFlags_.no_saved_settings
             | imgui.WindowFlags_.no_focus_on_appearing | imgui.WindowFlags_.no_nav)
@@ -38,9 +40,10 @@ class StatusText:
 
 def status_text(status: Status, frame_ms: float, area: tuple[int, int], *, drafting: bool = False,
                 compiling: bool = False, measuring: bool = False, screenshot: float | None = None,
-                problems: tuple[str, ...] | list[str] = (), message: str = "") -> StatusText:
+                problems: tuple[str, ...] | list[str] = (), message: str = "", help_used: bool = True) -> StatusText:
     """What the bar says. `area`: the fractal area's size in pixels; `screenshot`: a screenshot's
-    progress (0..1) while one is rendered."""
+    progress (0..1) while one is rendered; `help_used`: the help overlay has been opened (else the
+    note says how to open it, before the message; a problem, in red, takes the line alone)."""
     parts = [_phase(status, drafting), f"{frame_ms:.0f} ms/frame", _resolution(status, area), _samples(status)]
     if compiling:
         parts.append("compiling")
@@ -53,7 +56,8 @@ def status_text(status: Status, frame_ms: float, area: tuple[int, int], *, draft
         more = len(problems) > 1 or len(lines) > 1
         note = lines[0] + ("  (more: hover)" if more else "")
         return StatusText(SEPARATOR.join(parts), note, True, "\n".join(problems), status.phase == CONVERGED)
-    return StatusText(SEPARATOR.join(parts), message, False, message, status.phase == CONVERGED)
+    note = message if help_used else SEPARATOR.join(p for p in (HELP_HINT, message) if p)
+    return StatusText(SEPARATOR.join(parts), note, False, note, status.phase == CONVERGED)
 
 
 def _phase(status: Status, drafting: bool) -> str:
