@@ -135,6 +135,7 @@ class Panel:
         if not self._header("Effects", "effects", OPEN):
             return
         scene, effects, costs = state.shown, catalog.effects(), report.costs
+        known = costs.known(scene, report.area_size)  # costs of another scene or view are not this one's
         for name, unit in effects.items():
             on = name in scene.effects
             blockers = [other for other in unit.attrs.get("excludes", "").split(",") if other in scene.effects]
@@ -145,17 +146,16 @@ class Panel:
             if changed:
                 intents.append(do.SetEffect(name, value))
             if on:
-                imgui.same_line()
-                imgui.text_colored(DIM, costs.shown(name))
+                if known:
+                    imgui.same_line()
+                    imgui.text_colored(DIM, costs.shown(name))
                 imgui.indent()
                 self._params(unit.params, scene.effects[name], ("effects", name), intents)
                 imgui.unindent()
         if costs.measuring and not report.busy and not report.problems:
             imgui.text_colored(DIM, "measuring effect costs...")
-        elif costs.costs_ms:
-            fw, fh = costs.full_size
-            share = costs.measured_pixels / max(1, fw * fh)
-            imgui.text_colored(DIM, f"costs: ms per {fw}x{fh} frame, timed on {share:.0%} of it")
+        elif known and costs.costs_ms:
+            imgui.text_colored(DIM, costs.legend())
 
     def _camera(self, state, intents) -> None:
         if not self._header("Camera and views", "camera"):
