@@ -67,6 +67,7 @@ def test_a_noise_larger_than_the_frame_says_nothing_of_the_effect(scene):
     assert costs.noise_ms["ao"] > costs.costs_ms["ao"] and costs.noise_ms["ao"] > costs.frame_ms
     said = costs.shown("ao", scene, SIZE)
     assert said == NOISY and "<" not in said
+    assert f"give or take {costs.noise_ms['ao']:.1f} ms" in costs.detail("ao")  # the figures, on hover
 
 
 def test_a_cost_within_a_small_noise_is_a_bound_and_never_negative(scene):

@@ -22,6 +22,7 @@ bound longer than the frame itself ("< 7209.8 ms" was one).
 
 from __future__ import annotations
 
+import math
 import statistics
 from dataclasses import dataclass, field
 
@@ -134,6 +135,12 @@ class EffectCosts:
         if cost <= noise:
             return f"< {max(noise, 0.05):.1f} ms" if noise <= self.sane_noise_ms else NOISY
         return f"{cost:.1f} ms" if noise <= cost / 4 else f"~{cost:.0f} ms"
+
+    def detail(self, name: str) -> str:
+        """The figures behind shown(name), for its tooltip: what a "~" or a "<" was made from."""
+        cost, noise = self.costs_ms.get(name, math.nan), self.noise_ms.get(name, math.nan)
+        return (f"{name}: {cost:.1f} ms, give or take {noise:.1f} ms (the rounds' spread), of a {self.frame_ms:.0f} ms "
+                f"frame at {self.full_size[0]}x{self.full_size[1]}")
 
     @property
     def sane_noise_ms(self) -> float:

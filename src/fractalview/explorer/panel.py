@@ -149,6 +149,8 @@ class Panel:
                 if known:
                     imgui.same_line()
                     imgui.text_colored(DIM, costs.shown(name))
+                    if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
+                        imgui.set_tooltip(costs.detail(name))
                 imgui.indent()
                 self._params(unit.params, scene.effects[name], ("effects", name), intents)
                 imgui.unindent()
