@@ -112,7 +112,10 @@ class Panel:
 
     def _hybrid(self, state, intents) -> None:
         """A scene with a [hybrid] table: the section's knobs, then each slot's range and, after slot 0
-        (whose parameters are the fractal's, above), its formula's parameters."""
+        (whose parameters are the fractal's, above), its formula's parameters. A formula key the
+        [hybrid] section declares too (core/hybrid.glsl: iterations, bailout) is the chained orbit's: a
+        slot steps its formula once a turn, so the formula's own count and escape radius do nothing
+        there and a slot does not show them (three "iterations" sliders were one too many)."""
         shown = state.shown
         hybrid = shown.hybrid
         if not hybrid or HYBRID not in catalog.sections():
@@ -122,14 +125,25 @@ class Panel:
             return
         if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
             imgui.set_tooltip(unit.help)
+        chained = {param.key for param in unit.params}
+        fractals = catalog.fractals()
+        imgui.separator_text("the chained orbit")
+        links = hybrid_build.chain(shown)
+        given_way = {k: [p.key for p in fractals[formula].params if p.key in chained]
+                     for k, (formula, _, _) in enumerate(links) if formula in fractals}
+        keys = list(dict.fromkeys(key for slot_keys in given_way.values() for key in slot_keys))
+        if keys:  # slot 0's are shown in the Fractal section (not here), where they do nothing in a hybrid
+            imgui.text_colored(DIM, f"These take the place of each formula's own {' and '.join(keys)}"
+                                    + (", the Fractal section's included." if given_way.get(0) else "."))
         self._params(unit.params, hybrid, (HYBRID,), intents)
-        for k, (formula, params, slot) in enumerate(hybrid_build.chain(shown)):
+        for k, (formula, params, slot) in enumerate(links):
             where = f"{HYBRID}.slots[{k}]"
             imgui.separator_text(f"slot {k}: {formula}" + (" (the fractal's parameters)" if k == 0 else ""))
             self._params(hybrid_build.slot_unit().params, slot, (where,), intents)
-            declared = catalog.fractals().get(formula)
+            declared = fractals.get(formula)
             if k > 0 and declared is not None:
-                self._params(declared.params, params, (f"{where}.params",), intents)
+                own = tuple(param for param in declared.params if param.key not in chained)
+                self._params(own, params, (f"{where}.params",), intents)
 
     def _effects(self, state, report, intents) -> None:
         if not self._header("Effects", "effects", OPEN):
