@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import functools
 import json
+import math
 import os
 import signal
 import time
@@ -42,12 +43,16 @@ from .frame_parts import FrameParts  # noqa: E402
 from .input import Input, with_pad  # noqa: E402
 from .layout import arrange, viewport  # noqa: E402
 from .panel import Panel  # noqa: E402
+from .panel_cache import PanelCache  # noqa: E402
 from .settings import Settings  # noqa: E402
 from .state import ExplorerState  # noqa: E402
 from .style import apply_style  # noqa: E402
 from .surface import distance_function  # noqa: E402
 from .view_report import ViewReport  # noqa: E402
 from .viewer import Stats, Viewer  # noqa: E402
+
+
+STATUS_REFRESH_S = 0.25  # the status bar's numbers, four times a second: readable, and a still bar most frames
 
 
 class App:
@@ -57,6 +62,7 @@ class App:
         self.stats = Stats()
         self.layout = arrange(settings.window, None, False, 0.0)  # each frame's from the window (layout.py)
         self.status_text: status_bar.StatusText | None = None
+        self._status_said, self._status_at = None, -math.inf  # what the bar said, and when its numbers were read
         self._compile_shown = False  # this frame said "compiling": the next one compiles
         self._distance_for = None
         self._title = ""
@@ -95,6 +101,7 @@ class App:
         apply_style()
         imgui.get_io().set_ini_filename(None)
         self.backend = GlfwRenderer(self.window, attach_callbacks=False)
+        self.panel_cache = PanelCache(self.ctx, self.backend)  # the panel drawn again only when it changes
         self.input = Input(self.backend)
         self.input.attach(self.window)
         glfw.set_window_refresh_callback(self.window, self._wake)  # uncovered: its picture is gone
@@ -245,12 +252,15 @@ class App:
             x, y, w, h = self.area_viewport
             render_s, jobs = self._draw_fractal(now, (w, h))
             parts.lap("fractal")
-            self.view.present(fb, (x, y))
+            self.view.compose(fb, (x, y))
             parts.lap("present")
-        self._draw_status_bar()
+        self._draw_status_bar(now)
         imgui.render()  # after the draws, so that the status bar tells what this frame did
         _ = self.ctx.error  # clear anything moderngl left, before PyOpenGL runs
-        self.backend.render(imgui.get_draw_data())
+        drawn = fb[0] > 0 and fb[1] > 0
+        self.panel_cache.render(imgui.get_draw_data(), fb, self.view.display_fbo if drawn else None,
+                                self.view.displays_made, functools.partial(self.view.show, fb) if drawn else _nothing,
+                                self.ctx.screen)
         parts.lap("imgui")
         glfw.swap_buffers(self.window)
         parts.lap("swap")
@@ -301,15 +311,23 @@ class App:
     def tile_side(self) -> int:
         return self.scheduler.tile_side()
 
-    def _draw_status_bar(self) -> None:
+    def _draw_status_bar(self, now: float) -> None:
+        """The bar's numbers (frame time, resolution, progress) are read anew at most every
+        STATUS_REFRESH_S, what it says otherwise (the phase, a problem, a message) at once: the bar is
+        then unchanged in most frames, and the panel cache keeps its picture (panel_cache.py)."""
         state = self.state
         measuring = self.effect_costs.measuring and not self.scheduler.busy and not self.problems()
         shot = state.jobs.screenshot
-        self.status_text = status_bar.status_text(
-            self.scheduler.status, self.stats.frame_ms, self.area_size, drafting=self.drafting,
-            compiling=self.programs.compiles(state.shown), measuring=measuring,
-            screenshot=shot.progress if shot else None, problems=self.problems(), message=state.messages.said,
-            help_used=state.help_used)
+        status = self.scheduler.status
+        said = (status.phase, self.drafting, self.programs.compiles(state.shown), measuring, shot is not None,
+                tuple(self.problems()), state.messages.said, state.help_used, self.area_size)
+        if said != self._status_said or now - self._status_at >= STATUS_REFRESH_S:
+            self._status_said, self._status_at = said, now
+            self.status_text = status_bar.status_text(
+                status, self.stats.frame_ms, self.area_size, drafting=self.drafting,
+                compiling=self.programs.compiles(state.shown), measuring=measuring,
+                screenshot=shot.progress if shot else None, problems=self.problems(), message=state.messages.said,
+                help_used=state.help_used)
         status_bar.draw(self.status_text, self.layout.status_bar, self.panel.widgets)
 
     # --- the viewer's parts ------------------------------------------------------------------------------
@@ -377,7 +395,8 @@ class App:
             "screenshot": self.state.jobs.screenshot is not None, "measuring": self.effect_costs.measuring,
             "costs_ms": {k: round(v, 2) for k, v in self.effect_costs.costs_ms.items()},
             "problems": self.problems(),
-            "parts_ms": {k: round(v, 2) for k, v in self.parts.ms.items()}}) + "\n")
+            "parts_ms": {k: round(v, 2) for k, v in self.parts.ms.items()},
+            "panel_redrawn": self.panel_cache.redrawn}) + "\n")
 
     def _write_ui_map(self, asleep: bool = False) -> None:
         """asleep: written as the loop goes to sleep, with the last frame's state and no new frame. A
@@ -408,6 +427,10 @@ class App:
         text = self.status_text
         return {"area": self.layout.area.as_list(), "image": list(self.view.size), "collapsed": self.layout.collapsed,
                 "status_bar": {"state": text.state, "note": text.note} if text else None}
+
+
+def _nothing() -> None:
+    pass
 
 
 def _glfw_error() -> str:

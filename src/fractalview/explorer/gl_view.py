@@ -9,8 +9,10 @@ put on the screen in the fractal area beside the panel.
               where a pixel has samples, else the preview scaled up; recomposed only where this frame's
               draws landed, then copied to the window every frame (composing the whole window costs about
               20 ms on llvmpipe; the copy about 1 ms, and it has no offset: hence the display's size).
-              While only the preview is shown (moving), it is scaled up by a linear blit rather than
-              the present pass: 4.4 ms against 15 ms for a 900x690 area on llvmpipe (docs/explorer.md)
+              Beside the area it holds the docked windows' picture (panel_cache.py). While only the
+              preview is shown (moving), show() scales it straight onto the window by a linear blit and
+              takes the rest from the display: no present pass (15 ms for a 900x690 area on llvmpipe,
+              the blit 4.4 ms) and no second copy of the area
     drawn_at  a float texture of the area's size: when the first full-resolution pass reached each pixel.
               The picture fades from the preview to the refined pixels over FADE_S from then, rather than
               popping tile by tile (later passes change a pixel too little to be seen).
@@ -30,6 +32,7 @@ from ..compose.shader_build import vertex_source
 from ..library import catalog
 from ..model.scene import Scene
 from ..rendering.renderer import Renderer
+from .blit import blit
 from .progressive import Job
 
 PRESENT_FILE = "explorer/present.frag"  # the picture on the window, from the accumulation and the preview
@@ -57,6 +60,7 @@ class GLView:
         self._accum_empty = True
         self._dirty: list[int] | None = None  # x0, y0, x1, y1 (GL, from the bottom) to recompose
         self._display_at: tuple | None = None  # (framebuffer size, area origin) the display was made for
+        self.displays_made = 0  # how many displays were made: what was drawn beside the area is gone with one
 
     # --- buffers ------------------------------------------------------------------------------------
 
@@ -90,6 +94,7 @@ class GLView:
         self.display_fbo = self.ctx.framebuffer(color_attachments=[self.display])
         self.display_fbo.clear(0.0, 0.0, 0.0, 1.0)
         self._display_at = (framebuffer_size, origin)
+        self.displays_made += 1
         self._touch(0, 0, *self.size)
 
     def _release_display(self) -> None:
@@ -184,16 +189,21 @@ class GLView:
     def present(self, framebuffer_size: tuple[int, int], origin: tuple[int, int] = (0, 0)) -> None:
         """Put the picture on the window's framebuffer with its lower-left corner at `origin` (the fractal
         area's, beside the panel; the panel and the status bar are drawn afterwards)."""
+        self.compose(framebuffer_size, origin)
+        self.show(framebuffer_size)
+
+    def compose(self, framebuffer_size: tuple[int, int], origin: tuple[int, int] = (0, 0)) -> None:
+        """The picture into the display, where it changed; the display's pixels beside the area are the
+        caller's (the panel's picture: panel_cache.py)."""
         self.ctx.disable(moderngl.BLEND)
         self._fit_display(framebuffer_size, origin)
         now = self._clock() - self._epoch
         for box, _ in self._fading:
             self._touch(*box)  # composed again each frame until faded in (and once more, at full)
         self._fading = [(box, t) for box, t in self._fading if now - t < FADE_S]
-        if self._dirty is not None and self._accum_empty and not self._fading:
-            self._dirty = None
-            _scaled_blit(self.preview_fbo, (0, 0, *self.preview_size), self.display_fbo, (*origin, *self.size))
-        elif self._dirty is not None:
+        if self.previewing:
+            return  # show() scales the preview straight onto the window; the area stays dirty for later
+        if self._dirty is not None:
             x0, y0, x1, y1 = self._dirty
             self._dirty = None
             self.display_fbo.use()
@@ -211,8 +221,25 @@ class GLView:
             self._present["u_now"].value = now
             self._present["u_fade"].value = FADE_S
             self._present_vao.render(moderngl.TRIANGLES, vertices=3)
-        self.ctx.copy_framebuffer(self.screen, self.display_fbo)
-        self.screen.use()  # the panel is drawn next, into the window
+
+    @property
+    def previewing(self) -> bool:
+        """Only the preview is shown (moving): nothing accumulated, nothing fading in."""
+        return self._accum_empty and not self._fading
+
+    def show(self, framebuffer_size: tuple[int, int]) -> None:
+        """The display onto the window: one copy, the cheapest fill llvmpipe has. While previewing,
+        the preview is scaled straight onto the window's area and the display gives the rest (the
+        panel, the status bar): every pixel of the window is written once a frame either way."""
+        if self.previewing and self._display_at is not None:
+            fb, origin = self._display_at
+            area = (*origin, *self.size)
+            blit(self.preview_fbo, (0, 0, *self.preview_size), self.screen, area)
+            for rect in _around(area, fb):
+                blit(self.display_fbo, rect, self.screen, rect, linear=False)
+        else:
+            self.ctx.copy_framebuffer(self.screen, self.display_fbo)
+        self.screen.use()  # imgui's windows are drawn next, into the window
         self.ctx.viewport = (0, 0, *framebuffer_size)
 
     # --- reading back -------------------------------------------------------------------------------
@@ -259,14 +286,9 @@ class GLView:
         self.draw(pair, scene, image, region, self._tile_fbo, (0, 0), jitter, lens_sample=lens_sample)
 
 
-def _scaled_blit(source, src: tuple[int, int, int, int], target, dst: tuple[int, int, int, int]) -> None:
-    """Copy the rectangle (x, y, w, h) of `source` onto `dst` of `target`, scaled with linear filtering
-    (moderngl's copy_framebuffer does not scale)."""
-    from OpenGL import GL
-
-    GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, source.glo)
-    GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, target.glo)
-    sx, sy, sw, sh = src
-    dx, dy, dw, dh = dst
-    GL.glBlitFramebuffer(sx, sy, sx + sw, sy + sh, dx, dy, dx + dw, dy + dh, GL.GL_COLOR_BUFFER_BIT, GL.GL_LINEAR)
-    target.use()  # bound through moderngl again, which keeps track of what is bound
+def _around(area: tuple[int, int, int, int], size: tuple[int, int]) -> list[tuple[int, int, int, int]]:
+    """The rectangles of a framebuffer of `size` outside `area` (x, y, w, h): left, right, below, above."""
+    x, y, w, h = area
+    width, height = size
+    rects = [(0, 0, x, height), (x + w, 0, width - x - w, height), (x, 0, w, y), (x, y + h, w, height - y - h)]
+    return [r for r in rects if r[2] > 0 and r[3] > 0]
