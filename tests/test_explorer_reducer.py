@@ -175,3 +175,16 @@ def test_switching_fractal_from_the_list(explorer):
     app.click("fractal")
     assert do.SwitchFractal("menger", False) in app.click("fractal.menger")
     assert app.state.scene.fractal == "menger" and "params.scale" in (app.frame() or app.widgets())
+
+
+def test_an_object_picked_in_the_view_opens_in_the_panel_even_with_its_section_closed(explorer):
+    app = explorer("csg_on_ground")
+    app.click("header.objects")  # the user closed the Objects section
+    app.frame()
+    assert "object.objects[2]" not in app.widgets()
+    app.apply(do.SelectObject("objects[2]"))  # what a click on the torus becomes (App._pick, PickAt)
+    app.frame()
+    assert "object.objects[2].shown" in app.widgets() and "object.objects[3].shown" not in app.widgets()
+    app.apply(do.SelectObject(None))  # a click on the sky: nothing selected, nothing folded
+    app.frame()
+    assert app.state.selected_object is None and "object.objects[2].shown" in app.widgets()

@@ -42,6 +42,7 @@ from . import intents as do  # noqa: E402
 from .frame_parts import FrameParts  # noqa: E402
 from .input import Input, with_pad  # noqa: E402
 from .layout import arrange, viewport  # noqa: E402
+from .object_pick import object_at  # noqa: E402
 from .panel import Panel  # noqa: E402
 from .panel_cache import PanelCache  # noqa: E402
 from .settings import Settings  # noqa: E402
@@ -271,7 +272,25 @@ class App:
         return render_s, jobs
 
     def apply(self, intent: do.Intent) -> None:
+        if isinstance(intent, do.PickAt):  # finding the object renders, and the reducer does no GL
+            intent = self._pick(intent)
+            if intent is None:
+                return
         reducer.apply(self.state, intent, self)
+
+    def _pick(self, click: do.PickAt) -> do.SelectObject | None:
+        """The selection a click on the fractal asks for: the object drawn there, None on the sky; no
+        intent at all (nothing to say) in a scene of one fractal, with a program that does not compile,
+        or off the area. The layout is the last frame's: the one the user clicked on."""
+        shown = self.state.shown
+        if not shown.objects or self.programs.error:
+            return None
+        (fw, fh), (ww, wh) = self.framebuffer_size, self.layout.window
+        x, y, w, h = self.area_viewport  # framebuffer pixels, y from the bottom: HiDPI counted
+        px, py = int(click.x * fw / max(1, ww)) - x, int(click.y * fh / max(1, wh)) - (fh - y - h)
+        if not (0 <= px < w and 0 <= py < h):
+            return None
+        return do.SelectObject(object_at(self.renderer, shown, (w, h), (px, py)))
 
     def report(self) -> ViewReport:
         """What the panel shows of the window and the viewer this frame (view_report.py)."""
@@ -416,7 +435,7 @@ class App:
                 "help": state.help_shown, "asking": state.confirm.pending and state.confirm.pending.kind,
                 "inside": state.inside_solid, "camera_distance": state.camera_distance,
                 "rendering": state.jobs.file_render is not None, "rendered": state.jobs.last_render,
-                "fading": self.view.fading}
+                "fading": self.view.fading, "selected": state.selected_object}
         data.update(self._layout_state())
         tmp = path.with_name(path.name + ".tmp")
         tmp.write_text(json.dumps(data))

@@ -4,10 +4,15 @@ panel wants them (a text field has the keyboard, the pointer is over the panel).
 Held keys are tracked from key events, not polled, and a key pressed and released within one slow frame
 still counts as held for that frame, so quick taps are never lost. intents() says what a frame's input
 asks for, as the panel's widgets do.
+
+A left press on the fractal released within CLICK_PX of where it was pressed is a click as well as the
+(small) look it always was: it picks the object under the pointer (PickAt, handled by the app, which has
+the renderer). A longer drag only looks, and a press on the panel neither looks nor picks.
 """
 
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass, field
 
@@ -20,6 +25,7 @@ from .camera_controller import Movement
 from .key_bindings import MOVE, SHIFT
 
 FORWARD, RIGHT, UP = MOVE["forward"], MOVE["right"], MOVE["up"]  # declared with their help in key_bindings
+CLICK_PX = 4.0  # a press and release closer than this is a click: a hand's jitter is not a look-around
 
 
 @dataclass
@@ -40,6 +46,7 @@ class FrameInput:
     presses: list[Press]
     drops: list[str]
     holding: bool  # a movement key or a mouse button is down: a gesture is going on
+    clicks: list[tuple[float, float]] = field(default_factory=list)  # left clicks on the fractal, window coords
 
 
 @dataclass
@@ -55,6 +62,9 @@ class Input:
     _pressed: int | None = None  # a button pressed since the last frame, not yet known to be on the fractal
     _released: bool = False  # ... and released again before that frame
     _cursor: tuple[float, float] | None = None
+    _press_at: tuple[float, float] | None = None  # where a left press began; None once it moved CLICK_PX
+    _clicks: list[tuple[float, float]] = field(default_factory=list)
+    _released_at: tuple[float, float] | None = None  # a click within one frame, not yet known to be ours
     last_event: float = -float("inf")  # perf_counter of the last key, pointer or wheel event: the user is busy
 
     def _event(self) -> None:
@@ -92,6 +102,8 @@ class Input:
         if (self._dragging is not None or self._pressed is not None) and self._cursor is not None:
             self._look[0] += x - self._cursor[0]
             self._look[1] += y - self._cursor[1]
+        if self._press_at is not None and math.dist(self._press_at, (x, y)) >= CLICK_PX:
+            self._press_at = None  # a drag now, for good, even if it comes back
         self._cursor = (x, y)
 
     def _button(self, window, button, action, mods) -> None:
@@ -103,10 +115,21 @@ class Input:
         buttons = (glfw.MOUSE_BUTTON_LEFT, glfw.MOUSE_BUTTON_RIGHT)
         if action == glfw.PRESS and self._dragging is None and self._pressed is None and button in buttons:
             self._pressed, self._released = button, False  # motion counts from now, if it is ours
+            self._press_at = self._pointer(window) if button == glfw.MOUSE_BUTTON_LEFT else None
         elif action == glfw.RELEASE and button == self._pressed:
             self._released = True
+            if self._press_at is not None:  # a click, the fractal's or the panel's: take() knows
+                self._released_at, self._press_at = self._press_at, None
         elif action == glfw.RELEASE and button == self._dragging:
             self._dragging = None
+            if self._press_at is not None:  # the press was on the fractal (settled in an earlier frame)
+                self._clicks.append(self._press_at)
+            self._press_at = None
+
+    def _pointer(self, window) -> tuple[float, float] | None:
+        if self._cursor is None and window is not None:  # no motion seen yet: ask where it is
+            self._cursor = tuple(glfw.get_cursor_pos(window))
+        return self._cursor
 
     def _scroll_event(self, window, dx, dy) -> None:
         self._event()
@@ -122,7 +145,7 @@ class Input:
         imgui.get_io().add_focus_event(bool(focused))
         if not focused:  # keys released while we were not looking would stay held for ever
             self.held.clear()
-            self._dragging = self._pressed = None
+            self._dragging = self._pressed = self._press_at = self._released_at = None
 
     # --- once per frame -----------------------------------------------------------------------------
 
@@ -135,8 +158,8 @@ class Input:
         else:
             movement = Movement(_axis(keys, FORWARD), _axis(keys, RIGHT), _axis(keys, UP))
         frame = FrameInput(movement, any(k in keys for k in SHIFT), tuple(self._look), self._scroll,
-                           self._presses, self._drops, bool(movement) or self._dragging is not None)
-        self._tapped, self._presses, self._drops = set(), [], []
+                           self._presses, self._drops, bool(movement) or self._dragging is not None, self._clicks)
+        self._tapped, self._presses, self._drops, self._clicks = set(), [], [], []
         self._scroll, self._look = 0.0, [0.0, 0.0]
         return frame
 
@@ -146,9 +169,12 @@ class Input:
             return
         if imgui.get_io().want_capture_mouse:  # the press was the panel's: its motion is not a look
             self._look = [0.0, 0.0]
+            self._press_at = None  # nor a pick
         elif not self._released:
             self._dragging = self._pressed
-        self._pressed = None
+        elif self._released_at is not None:  # pressed and released on the fractal within the frame
+            self._clicks.append(self._released_at)
+        self._pressed, self._released_at = None, None
 
 
 def with_pad(frame: FrameInput, pad) -> FrameInput:
@@ -162,13 +188,14 @@ def with_pad(frame: FrameInput, pad) -> FrameInput:
     look = (frame.look[0] + pad.look[0], frame.look[1] + pad.look[1])
     holding = frame.holding or bool(p) or pad.look != (0.0, 0.0) or bool(pad.speed_steps)
     return FrameInput(movement, frame.fast, look, frame.scroll + pad.speed_steps, frame.presses, frame.drops,
-                      holding)
+                      holding, frame.clicks)
 
 
 def intents(frame: FrameInput, state, dt: float, view_height: float) -> list[do.Intent]:
     """What a frame's input asks of the explorer: each key press as its binding says (key_bindings.py,
     read from the ExplorerState), the first file dropped opened, the camera moved by the held keys and
-    turned by the drag (measured against the view's height on the screen), the wheel's notches."""
+    turned by the drag (measured against the view's height on the screen), the wheel's notches, and each
+    click on the fractal a pick where it was pressed."""
     asked = []
     for press in frame.presses:
         binding = key_bindings.binding_for(press.key, press.ctrl, press.shift)
@@ -182,6 +209,7 @@ def intents(frame: FrameInput, state, dt: float, view_height: float) -> list[do.
         asked.append(do.Look(*frame.look, view_height))
     if frame.scroll:
         asked.append(do.SpeedStep(frame.scroll))
+    asked += [do.PickAt(x, y) for x, y in frame.clicks]
     return asked
 
 

@@ -96,6 +96,15 @@ class SelectObject:
 
 
 @dataclass(frozen=True)
+class PickAt:
+    """A click on the fractal, in window coordinates: select the object drawn there (None: the sky). The
+    app turns it into SelectObject before the reducer, since finding the object renders (object_pick.py)."""
+
+    x: float
+    y: float
+
+
+@dataclass(frozen=True)
 class AddLight:
     kind: str
 
@@ -332,7 +341,8 @@ class RenderEnded:
 
 Intent = Union[
     SetValue, SwitchFractal, SetEffect, AddObject, RemoveObject, DuplicateObject, MoveObject, HideObject,
-    SetOperator, AddModifier, RemoveModifier, OwnMaterial, SelectObject, AddLight, RemoveLight, SetLightKind,
+    SetOperator, AddModifier, RemoveModifier, OwnMaterial, SelectObject, PickAt, AddLight, RemoveLight,
+    SetLightKind,
     Move, Look, SpeedStep, SetCameraMode, SetFlySpeed, StopAtSurface, ResetView, BackOut,
     SaveBookmark, GoToBookmark, GoToNumber, ForgetBookmark, Undo, Redo, SetFrameBudget, SetStillSamples,
     Open, Save, Answer, Screenshot, RenderToFile, CancelRender, EditField, ToggleHelp, TogglePanel, Quit,

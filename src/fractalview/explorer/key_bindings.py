@@ -61,6 +61,8 @@ BINDINGS: tuple[Binding, ...] = (
     _held("Shift (held)", "4x faster", *SHIFT),
     Binding("drag on the fractal, or right button held", "look around (orbit: turn the view around the target)",
             "Mouse"),
+    Binding("click on the fractal", "select the object under the pointer in the Objects section (the sky: none)",
+            "Mouse"),
     Binding("scroll", "fly speed, x1.25 a notch (orbit: zoom)", "Mouse"),
     _press("+ / -", "fly speed, x1.25 a step (orbit: zoom)", (glfw.KEY_EQUAL, glfw.KEY_KP_ADD),
            lambda state, key: do.SpeedStep(1), "Fly and orbit"),
