@@ -26,6 +26,9 @@ def test_a_short_session_records_every_phase(renderer, tmp_path):
         assert row["moving_frames"] > 0 and row["moving_fps"] > 0, phase.name
         assert row["preview_median"] == "96x54", phase.name  # a tiny view is previewed at full size
         assert 0.4 < phase.still - phase.start < 1.5, phase.name
+        # previews read back while moving, against the true picture's hit mask at their own pixel centres
+        assert row["iou_frames"] >= 1 and row["iou_sampled"] >= 0.95, (phase.name, row["iou_sampled"])
+        assert all(s["same"] == 1.0 for s in phase.silhouettes), phase.name  # the redraw is the preview drawn
     flown = phases[1]
     assert flown.frames[-1].t > flown.still
     toggle = explorer.summary(phases[4])
@@ -54,3 +57,53 @@ def test_the_idle_report_says_which_targets_held_and_which_were_missed():
         assert good.count("met") - explorer_idle.report({**measured, **change}, "mandelbulb", "a test").count(
             "met") == 1, change
         assert "**missed**" in explorer_idle.report({**measured, **change}, "mandelbulb", "a test"), change
+
+
+def test_silhouette_iou_of_known_masks_and_the_coverage_reduction():
+    import numpy as np
+
+    from fractalview.bench import explorer_silhouette as silhouette
+
+    a = np.zeros((4, 4), bool)
+    a[:2] = True  # 8 pixels
+    b = np.zeros((4, 4), bool)
+    b[1:3] = True  # 8 pixels, 4 shared
+    assert silhouette.iou(a, b) == 4 / 12
+    assert silhouette.iou(a, a) == 1.0 and silhouette.iou(~a & a, ~a & a) == 1.0  # both empty: the same
+    full = np.zeros((4, 8), bool)  # 8x4 to 4x2: blocks of 2x2
+    full[0:2, 0:2] = True  # a whole block
+    full[0, 2] = full[1, 2] = True  # half of the next: covered
+    full[3, 7] = True  # a quarter of the last: not covered
+    assert silhouette.coverage(full, (4, 2)).tolist() == [[True, True, False, False], [False, False, False, False]]
+
+
+def test_the_window_parts_summary_from_a_fabricated_frame_log():
+    from fractalview.bench import explorer_window
+
+    def line(t, phase, jobs, fractal, width):
+        parts = {"input": 1.0, "panel": 0.5, "fractal": fractal, "present": 0.1, "imgui": 3.0, "swap": 0.4, "rest": 0.1}
+        return {"t": t, "frame_ms": sum(parts.values()), "phase": phase, "jobs": jobs, "resolution": [width, width // 2],
+                "parts_ms": parts}
+
+    frames = [line(0.0, "converged", 0, 0.0, 640)]  # before the key: not counted
+    frames += [line(0.1 * k, "moving", 1, 50.0 + k, 300 + 10 * k) for k in range(1, 6)]
+    frames.append(line(0.65, "moving", 0, 0.0, 999))  # drew nothing: not counted
+    got = explorer_window.summarize(frames)
+    assert got["frames"] == 5
+    assert got["parts_ms"]["fractal"] == 53.0 and got["parts_ms"]["imgui"] == 3.0
+    assert abs(got["outside_ms"] - 5.1) < 1e-9 and got["width"] == 330 and got["height"] == 165
+    assert abs(got["fps"] - 10.0) < 1e-9  # 4 intervals over 0.4 s
+    assert explorer_window.summarize(frames[:1]) == {"frames": 0}
+    report = explorer_window.report([{**got, "scene": "mandelbulb", "load": "1 1 1"}], "a test")
+    assert "| mandelbulb | 1 1 1 | 5 |" in report and "**missed**" in report  # 5.1 ms > 5, 330 < 2 x 200
+
+
+def test_a_part_run_alone_rewrites_only_its_own_section(tmp_path):
+    md = tmp_path / "explorer-bench.md"
+    md.write_text("# sessions\n")
+    explorer.put_section(md, "window", "## window\nfirst")
+    explorer.put_section(md, "flip", "## flip")
+    explorer.put_section(md, "window", "## window\nsecond")
+    text = md.read_text()
+    assert text.startswith("# sessions\n") and "second" in text and "first" not in text
+    assert text.index("## window") < text.index("## flip")

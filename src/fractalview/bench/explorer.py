@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 import statistics
 import tempfile
 import time
@@ -43,6 +44,7 @@ from ..library.paths import scenes_dir
 from ..model.scene import Scene, SceneError
 from ..model.scene_io import load_scene
 from ..rendering.renderer import Renderer
+from . import explorer_silhouette as silhouette
 from .csv_table import write_csv
 from .timing import machine_description
 
@@ -62,8 +64,10 @@ SWEEP = 0.1  # share of a parameter's range the drag sweeps to, and back
 TOGGLED = ("fog", "glow", "ao", "soft_shadows")  # the first a scene lacks is switched on
 BLANK = 3.0  # a converged picture with a luminance spread below this (8-bit) is taken for blank
 
+CAPTURE_AT = (0.25, 0.5, 0.75)  # shares of a motion at which the preview is read back (silhouette IoU)
 MOVING, SETTLING, IDLE = "moving", "settling", "idle"  # what a frame belonged to
 PHASES = ("open", "fly", "orbit", "drag", "toggle", "next")
+PARTS = ("sessions", "iou", "window", "flip", "idle")  # what `bench explorer --only` can name
 
 
 @dataclass(frozen=True)
@@ -101,6 +105,7 @@ class Phase:
     first_kind: str = ""  # Frame.first of the first frame that drew
     contrast: float = math.nan  # luminance spread of the converged picture
     costs: dict = field(default_factory=dict)  # the effect costs the panel would show after it
+    silhouettes: list = field(default_factory=list)  # explorer_silhouette.score of previews drawn while moving
 
 
 class Session:
@@ -108,8 +113,9 @@ class Session:
 
     def __init__(self, ctx: moderngl.Context, size: tuple[int, int], budget_s: float = BUDGET_S,
                  samples: int = SAMPLES, move_s: float = MOVE_S, converge_s: float = CONVERGE_S,
-                 idle_s: float = IDLE_S, pause_s: float = PAUSE_S):
+                 idle_s: float = IDLE_S, pause_s: float = PAUSE_S, silhouettes: bool = True):
         self.ctx, self.size, self.budget_s, self.samples = ctx, size, budget_s, samples
+        self.captures: list | None = [] if silhouettes else None  # previews read back while moving
         self.move_s, self.converge_s, self.idle_s, self.pause_s = move_s, converge_s, idle_s, pause_s
         self._drawn: set[tuple] = set()  # (structure, target) drawn so far in the session
         self.screen = ctx.framebuffer(color_attachments=[ctx.texture(size, 4)])
@@ -188,10 +194,31 @@ class Session:
             current[0] = change(current[0], dt, time.perf_counter() - start)
             return current[0]
 
+        due = [f * self.move_s for f in CAPTURE_AT] if self.captures is not None else []
         while time.perf_counter() - start < self.move_s:
-            self.frame(step, MOVING)
+            drawn = self.frame(step, MOVING)
+            if due and time.perf_counter() - start >= due[0] and self._capture(drawn):
+                due.pop(0)
         self.phases[-1].still = time.perf_counter() - self.begin
         return current[0]
+
+    def _capture(self, scene: Scene) -> bool:
+        """Read back the preview this frame drew, if it drew one (scored after the session)."""
+        view, frame = self.viewer.view, self.phases[-1].frames[-1]
+        if not (frame.jobs and frame.state == MOVING_STATE and view.previewing):
+            return False
+        self.captures.append((self.phases[-1], silhouette.Capture(
+            self.phases[-1].name, scene, self.viewer.draft(scene), view.preview_size, self.size,
+            silhouette.read_preview(view))))
+        self.last = time.perf_counter()  # the read-back is not the next frame's dt
+        return True
+
+    def score_silhouettes(self) -> None:
+        """Each captured preview's IoUs into its phase (after the script: the references take seconds)."""
+        for phase, capture in self.captures or []:
+            got = silhouette.score(self.ctx, self.viewer.view, self.viewer.programs.get(capture.scene),
+                                   self.renderer, capture)
+            phase.silhouettes.append({k: v for k, v in got.items() if not isinstance(v, np.ndarray)})
 
     # --- the script ----------------------------------------------------------------------------------
 
@@ -249,7 +276,9 @@ def session(ctx: moderngl.Context, path: Path, next_path: Path, size: tuple[int,
     converge_s, idle_s, pause_s)."""
     replay = Session(ctx, size, **options)
     try:
-        return replay.run(path, next_path)
+        phases = replay.run(path, next_path)
+        replay.score_silhouettes()
+        return phases
     finally:
         replay.close()
 
@@ -363,6 +392,9 @@ def summary(phase: Phase, budget_s: float = BUDGET_S) -> dict:
         "moving_fps": r(len(moving) / sum(f.seconds for f in moving)) if moving else "",
         "preview_median": f"{previews[len(previews) // 2][0]}x{previews[len(previews) // 2][1]}" if previews else "",
         "preview_min": f"{previews[0][0]}x{previews[0][1]}" if previews else "",
+        "iou_sampled": r(silhouette.median(s["iou_sampled"] for s in phase.silhouettes), 3),
+        "iou_coverage": r(silhouette.median(s["iou_coverage"] for s in phase.silhouettes), 3),
+        "iou_frames": len(phase.silhouettes),
         "p50_ms": r(_percentile(plain, 50)), "p90_ms": r(_percentile(plain, 90)),
         "p99_ms": r(_percentile(plain, 99)), "max_ms": r(max(plain, default=math.nan)),
         "first_frame_s": r(phase.first_frame, 2), "first_frame_ms": r(phase.first_frame_ms),
@@ -405,18 +437,73 @@ def measure(width: int, height: int, runs: int = 1, names: Sequence[str] | None 
                       f"preview {row['preview_median'] or '-':>9}  p50/p90/max {row['p50_ms']}/{row['p90_ms']}/"
                       f"{row['max_ms']} ms  first {row['first_frame_s']} s  full {row['full_pass_s']} s  "
                       f"converged {row['converged_s']} s  stalls {row['stalls']}  new {row['new_program_frames']}"
-                      f"  idle max {row['idle_max_ms']} ms", flush=True)
+                      f"  idle max {row['idle_max_ms']} ms"
+                      + (f"  IoU {row['iou_sampled']}/{row['iou_coverage']}" if row["iou_frames"] else ""), flush=True)
         rounds.append(phases)
     return rounds
 
 
-def run(out: Path, width: int = 1280, height: int = 720, runs: int = 1, scenes: Sequence[str] | None = None) -> int:
-    """Replay the sessions, write explorer-bench.md, .csv and .png into `out`; 0 on success, 1 when a converged
-    picture came out blank (a frame log of a black image would be fast too)."""
+def run(out: Path, width: int = 1280, height: int = 720, runs: int = 1, scenes: Sequence[str] | None = None,
+        only: Sequence[str] | None = None) -> int:
+    """The parts of PARTS named in `only` (default all; "idle" is commands/bench.py's, explorer_idle), their
+    reports into `out` (explorer-bench.md, a section a part; .csv and .png: the sessions'); 0 on success, 1
+    when a converged picture came out blank (a frame log of a black image would be fast too)."""
+    from .. import default_renderer
+
+    parts, out, status = set(only or PARTS), Path(out), 0
+    if parts & {"sessions", "iou"}:
+        status = _sessions(out, width, height, runs, scenes, silhouettes="iou" in parts)
+    machine = machine_description(default_renderer())
+    md = out / "explorer-bench.md"
+    if "iou" in parts:
+        from ..rendering.context import headless_context
+
+        load = _loadavg()
+        rows = silhouette.shipped(headless_context(), scene_paths(("all",)) + sorted(scenes_dir().glob("anim_*.toml")))
+        put_section(md, "shipped", silhouette.report(rows, f"{machine}; load average {load} at the start, "
+                                                      f"{_loadavg()} at the end"))
+    if "window" in parts:
+        from . import explorer_window
+
+        put_section(md, "window", explorer_window.report(explorer_window.measure(scene_paths(scenes)), machine))
+    if "flip" in parts:
+        import subprocess
+
+        from ..rendering.context import headless_context
+        from . import explorer_orbit_flip
+
+        load = _loadavg()
+        results = explorer_orbit_flip.measure(headless_context(), scene_paths(scenes), (width, height))
+        commit = next((c for c in (subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True,
+                                                  text=True, cwd=where).stdout.strip()
+                                   for where in (Path(__file__).parent, Path.cwd())) if c), "unknown")
+        put_section(md, "flip", explorer_orbit_flip.report(results, (width, height), commit, f"{machine}; load "
+                                                           f"average {load} at the start, {_loadavg()} at the end"))
+    return status
+
+
+def put_section(path: Path, name: str, body: str) -> None:
+    """`body` as the part `name` of the report at `path`, in place of the one there (else at the end), so
+    that a part run alone leaves the others' sections as they were."""
+    block = f"<!-- part: {name} -->\n{body.rstrip()}\n<!-- /part: {name} -->\n"
+    text = path.read_text() if path.exists() else ""
+    pattern = re.compile(rf"<!-- part: {name} -->\n.*?<!-- /part: {name} -->\n", re.S)
+    text = pattern.sub(lambda m: block, text) if pattern.search(text) else text.rstrip("\n") + "\n\n" + block
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(text.lstrip("\n"))
+
+
+def _sections(path: Path) -> str:
+    """The parts' sections of the report at `path`, kept when the sessions' report is written anew."""
+    text = path.read_text() if path.exists() else ""
+    return "".join(m.group(0) for m in re.finditer(r"<!-- part: (\w+) -->\n.*?<!-- /part: \1 -->\n", text, re.S))
+
+
+def _sessions(out: Path, width: int, height: int, runs: int, scenes, silhouettes: bool) -> int:
+    """Replay the sessions, write explorer-bench.md, .csv and .png into `out`."""
     from .. import default_renderer
     from ..rendering import context
 
-    out = Path(out)
     with tempfile.TemporaryDirectory(prefix="fractalview-bench-explorer-mesa-") as cache:
         private = context._headless is None  # Mesa reads its cache's place when the context is made
         before = os.environ.get("MESA_SHADER_CACHE_DIR")
@@ -426,7 +513,7 @@ def run(out: Path, width: int = 1280, height: int = 720, runs: int = 1, scenes: 
         began = time.perf_counter()
         print(f"explorer benchmark at {width}x{height}, budget {BUDGET_S * 1000:g} ms, {SAMPLES} samples, "
               f"{runs} round{'s' if runs != 1 else ''}")
-        rounds = measure(width, height, runs, scenes)
+        rounds = measure(width, height, runs, scenes, silhouettes=silhouettes)
         wall = time.perf_counter() - began
         load_after = _loadavg()
         machine = machine_description(default_renderer())
@@ -452,7 +539,8 @@ def write(rounds: list[list[Phase]], out: Path, size: tuple[int, int], machine: 
     out.mkdir(parents=True, exist_ok=True)
     write_csv(rows, out / "explorer-bench.csv")
     _plot(rounds[0], out / "explorer-bench.png", size)
-    (out / "explorer-bench.md").write_text(_report(rows, machine, size, len(rounds)))
+    kept = _sections(out / "explorer-bench.md")
+    (out / "explorer-bench.md").write_text(_report(rows, machine, size, len(rounds)) + ("\n" + kept if kept else ""))
     return [f"{r['scene']} {r['phase']}" for r in rows if r["contrast"] != "" and r["contrast"] < BLANK]
 
 
@@ -580,9 +668,18 @@ def _report(rows, machine: str, size, runs: int) -> str:
         f"({2 * budget:g} ms), first draws apart. Frames that drew nothing (the explorer spins while it waits "
         "0.12 s for the view to settle) are left out of the frame times.",
         "",
-        "| scene | phase | what | fps | preview (min) | p50 / p90 / p99 / max ms | first s (ms, new) | full s "
+        "*IoU*: the silhouette of the preview the Viewer drew while moving, against the true picture's, at "
+        f"{len(CAPTURE_AT)} frames of the motion ({', '.join(f'{c:.0%}' for c in CAPTURE_AT)} of it; the median): "
+        "*sampled* against the hit mask of one sample at the preview's own pixel centres at the true threshold "
+        "(Renderer.render at the preview's size, footprint_height the area's: the preview is a sparse sampling "
+        "of the true picture, so 1.0 is right), *coverage* against the full-size hit mask reduced to the "
+        "preview's size by coverage (a preview pixel covered where half its block is hit: how well the coarse "
+        "picture shows the shape at its resolution; detail finer than its pixels lowers it). "
+        "src/fractalview/bench/explorer_silhouette.py; every shipped scene, still, below.",
+        "",
+        "| scene | phase | what | fps | preview (min) | IoU sampled / coverage | p50 / p90 / p99 / max ms | first s (ms, new) | full s "
         "| conv s | stalls | first draws (max ms) | idle max ms (stalls) | effect costs shown |",
-        "|---|---|---|---:|---|---|---|---:|---:|---:|---:|---:|---|",
+        "|---|---|---|---:|---|---|---|---|---:|---:|---:|---:|---:|---|",
     ]
     for r in table:
         preview = f"{r['preview_median']} ({r['preview_min']})" if r["preview_median"] else ""
@@ -591,7 +688,8 @@ def _report(rows, machine: str, size, runs: int) -> str:
         first = (f"{r['first_frame_s']} ({r['first_frame_ms']}{', ' + r['first_frame_kind'] if r['first_frame_kind'] else ''})"
                  if r["first_frame_s"] != "" else "")
         times = " / ".join(str(r[k]) for k in ("p50_ms", "p90_ms", "p99_ms", "max_ms")) if r["p50_ms"] != "" else ""
-        lines.append(f"| {r['scene']} | {r['phase']} | {r['what']} | {r['moving_fps']} | {preview} | {times} | "
+        iou = f"{r['iou_sampled']} / {r['iou_coverage']}" if r["iou_sampled"] != "" else ""
+        lines.append(f"| {r['scene']} | {r['phase']} | {r['what']} | {r['moving_fps']} | {preview} | {iou} | {times} | "
                      f"{first} | {r['full_pass_s']} | {r['converged_s']} | {r['stalls']} | {new} | {idle} | "
                      f"{r['effect_costs']} |")
     lines += [
@@ -618,7 +716,8 @@ def _report(rows, machine: str, size, runs: int) -> str:
         "and frames drawn asleep, in [explorer-idle.md](explorer-idle.md) (`fractalview bench idle` alone).",
         "",
         "Rerun: `fractalview bench explorer` (`--size WxH`, `--runs N`, `--scene NAME` repeatable, or "
-        "`--scene all` for every scene but the animated ones).",
+        "`--scene all` for every scene but the animated ones; `--only " + ",".join(PARTS) + "` for some parts: "
+        "iou runs the sessions too, and each part rewrites only its own section below).",
     ]
     return "\n".join(lines) + "\n"
 

@@ -29,6 +29,9 @@ def run(argv: list[str]) -> int:
     parser.add_argument("--fractal", action="append", help="only this fractal (repeatable)")
     parser.add_argument("--scene", action="append", help="explorer: this scene of scenes/ (repeatable; all: every "
                         "still scene; default mandelbulb, menger, a hybrid and a scene of objects)")
+    parser.add_argument("--only", type=lambda text: [p for p in text.split(",") if p], default=None,
+                        metavar="PARTS", help="explorer: only these parts, comma-separated, of sessions, iou (runs "
+                        "the sessions too), window, flip, idle (default all)")
     parser.add_argument("--size", type=arguments.size, default=None, metavar="WxH",
                         help="default 1280x720 (scenes), 640x360 (effects, mesh, animation), 320x180 (accuracy, farm)")
     parser.add_argument("--runs", type=arguments.positive, default=None, help="timed frames per variant, median (default 5); animation: rounds (default 3); "
@@ -59,7 +62,13 @@ def _run_benchmark(args) -> int:
     if args.which == "explorer":
         from ..bench import explorer, explorer_idle
 
-        status = explorer.run(args.out, *(args.size or (1280, 720)), runs=args.runs or 1, scenes=args.scene)
+        unknown = [p for p in args.only or [] if p not in explorer.PARTS]
+        if unknown:
+            raise SceneError(f"--only: unknown part {unknown[0]!r} (known: {', '.join(explorer.PARTS)})")
+        status = explorer.run(args.out, *(args.size or (1280, 720)), runs=args.runs or 1, scenes=args.scene,
+                              only=args.only)
+        if args.only and "idle" not in args.only:
+            return status
         return max(status, explorer_idle.run(args.out))  # the idle report too: both are the explorer's
     if args.which == "idle":
         from ..bench import explorer_idle
