@@ -5,6 +5,8 @@ put on the screen in the fractal area beside the panel.
               lower-left corner, with one more column and row of the view beyond its edges, so that
               scaling it up with linear filtering blends its edge pixels with what lies past them
     accum     a float texture of the area's size; tile jobs add their colour in place (alpha counts samples)
+    depth     a float texture of the area's size: the ray length of each pixel's first sample, for the
+              reprojection that keeps the picture across a small camera move (reprojection.py)
     display   8-bit, of the window's framebuffer's size, the picture at the area's place in it: accum / alpha
               where a pixel has samples, else the preview scaled up; recomposed only where this frame's
               draws landed, then copied to the window every frame (composing the whole window costs about
@@ -34,10 +36,12 @@ from ..model.scene import Scene
 from ..rendering.renderer import Renderer
 from .blit import blit
 from .progressive import Job
+from .reprojection import Reprojection
 
 PRESENT_FILE = "explorer/present.frag"  # the picture on the window, from the accumulation and the preview
 
 FADE_S = 0.25  # from the preview to the first refined pass: long enough to see no pop, short enough to wait for
+GESTURE_S = 0.25  # a move's first frames, within this of the last still picture: reprojected (a small drag)
 
 
 class GLView:
@@ -58,6 +62,9 @@ class GLView:
         self._warm_fbos: list | None = None  # 1x1 targets of each kind, for warm()
         self._tile_size = (0, 0)
         self._accum_empty = True
+        self._accum_scene: Scene | None = None  # what the first pass drew
+        self.reprojection = Reprojection(ctx)
+        self._kept_at = -1e9  # when the anchor was last kept (clock seconds)
         self._dirty: list[int] | None = None  # x0, y0, x1, y1 (GL, from the bottom) to recompose
         self._display_at: tuple | None = None  # (framebuffer size, area origin) the display was made for
         self.displays_made = 0  # how many displays were made: what was drawn beside the area is gone with one
@@ -67,6 +74,8 @@ class GLView:
     def resize(self, size: tuple[int, int]) -> None:
         if size == self.size:
             return
+        if self.size != (0, 0):
+            self._keep_anchor()  # the picture of the old size, reprojected into the new (the panel toggled)
         self._unbind()
         for thing in self._buffers:
             thing.release()
@@ -77,13 +86,18 @@ class GLView:
         self.accum = self.ctx.texture((w, h), 4, dtype="f4")
         self.accum.filter = (moderngl.NEAREST, moderngl.NEAREST)
         self.accum_fbo = self.ctx.framebuffer(color_attachments=[self.accum])
+        self.depth = self.ctx.texture((w, h), 1, dtype="f4")
+        self.depth.filter = (moderngl.NEAREST, moderngl.NEAREST)
+        self.accum_depth_fbo = self.ctx.framebuffer(color_attachments=[self.accum, self.depth])  # the first pass
         self.drawn_at = self.ctx.texture((w, h), 1, dtype="f4")
         self.drawn_at.filter = (moderngl.NEAREST, moderngl.NEAREST)
         self.drawn_at_fbo = self.ctx.framebuffer(color_attachments=[self.drawn_at])
-        self._buffers = [self.preview_fbo, self.preview, self.accum_fbo, self.accum, self.drawn_at_fbo, self.drawn_at]
+        self._buffers = [self.preview_fbo, self.preview, self.accum_fbo, self.accum_depth_fbo, self.accum, self.depth,
+                         self.drawn_at_fbo, self.drawn_at]
         self._release_display()  # made again by present(), for the new area
         self.size, self.preview_size = size, (1, 1)
         self.preview_fbo.clear(0.0, 0.0, 0.0, 0.0)
+        self._accum_empty = True  # the new buffers hold nothing yet (the old picture is the anchor)
         self.discard_accumulation()
 
     def _fit_display(self, framebuffer_size: tuple[int, int], origin: tuple[int, int]) -> None:
@@ -137,6 +151,10 @@ class GLView:
             self.ctx.enable(moderngl.BLEND)
             self.ctx.blend_func = moderngl.ONE, moderngl.ONE
             self.ctx.blend_equation = moderngl.FUNC_ADD
+            if len(fbo.color_attachments) > 1:  # the colour adds up; the depth beside it is written as it is
+                from OpenGL import GL
+
+                GL.glDisablei(GL.GL_BLEND, 1)
         try:
             vao.render(moderngl.TRIANGLES, vertices=3)
         finally:
@@ -156,14 +174,24 @@ class GLView:
             self.preview_size = job.image
             if not self._accum_empty:  # what was accumulated belongs to another view
                 self.discard_accumulation()
+            # the first frames of a move show the last picture reprojected; later ones the preview alone
+            # (a reprojection a frame would cost what a bigger preview does)
+            if self._clock() - self._kept_at < GESTURE_S:
+                self.reprojection.project(scene, self.size)
+            else:
+                self.reprojection.shown = False
             self._touch(0, 0, *self.size)
             return
         if job.restart:
             self.discard_accumulation()
+            self.reprojection.project(scene, self.size)  # where the first pass has not been yet
         self._accum_empty = False
         x, y, w, h = job.region
-        self.draw(pair, scene, job.image, job.region, self.accum_fbo, (x, self.size[1] - y - h), job.jitter,
-                  blend=True, lens_sample=job.lens)
+        first = job.sample == 0
+        if first:
+            self._accum_scene = scene
+        self.draw(pair, scene, job.image, job.region, self.accum_depth_fbo if first else self.accum_fbo,
+                  (x, self.size[1] - y - h), job.jitter, blend=True, lens_sample=job.lens)
         box = (x, self.size[1] - y - h, x + w, self.size[1] - y)
         if job.sample == 0:  # these pixels showed the preview until now: fade them in
             now = self._clock() - self._epoch
@@ -175,8 +203,14 @@ class GLView:
         d = self._dirty
         self._dirty = [x0, y0, x1, y1] if d is None else [min(d[0], x0), min(d[1], y0), max(d[2], x1), max(d[3], y1)]
 
+    def _keep_anchor(self) -> None:
+        if not self._accum_empty and self._accum_scene is not None:
+            self.reprojection.keep(self.accum_depth_fbo, self.size, self._accum_scene)
+            self._kept_at = self._clock()
+
     def discard_accumulation(self) -> None:
-        self.accum_fbo.clear(0.0, 0.0, 0.0, 0.0)
+        self._keep_anchor()
+        self.accum_depth_fbo.clear(0.0, 0.0, 0.0, 0.0)
         self._fading = []  # the preview is shown again everywhere
         self._accum_empty = True
         self._touch(0, 0, *self.size)
@@ -220,12 +254,17 @@ class GLView:
             self._present["u_drawn_at"].value = 2
             self._present["u_now"].value = now
             self._present["u_fade"].value = FADE_S
+            history = self.reprojection.shown and self.reprojection.history_size == self.size
+            if history:
+                self.reprojection.history.use(3)
+                self._present["u_history"].value = 3
+            self._present["u_history_shown"].value = history
             self._present_vao.render(moderngl.TRIANGLES, vertices=3)
 
     @property
     def previewing(self) -> bool:
-        """Only the preview is shown (moving): nothing accumulated, nothing fading in."""
-        return self._accum_empty and not self._fading
+        """Only the preview is shown (moving): nothing accumulated, nothing fading in, no reprojection."""
+        return self._accum_empty and not self._fading and not self.reprojection.shown
 
     def show(self, framebuffer_size: tuple[int, int]) -> None:
         """The display onto the window: one copy, the cheapest fill llvmpipe has. While previewing,

@@ -11,6 +11,8 @@ benchmark times the very code the window runs.
 
 from __future__ import annotations
 
+import dataclasses
+
 import math
 import time
 from dataclasses import dataclass
@@ -85,7 +87,7 @@ class Viewer:
         if self.programs.fresh(scene):
             self.scheduler.skip_next()
         preview = self.draft(scene)
-        drawn = (scene, id(pair[0]), self.programs.generation)
+        drawn = (drawn_part(scene), id(pair[0]), self.programs.generation)
         if drawn != self._drawn:
             self._changed_at = now
         self.scheduler.begin_frame(now, size, drawn != self._drawn, samples)
@@ -218,3 +220,12 @@ class Viewer:
             self.effect_costs.record(m, took)
             used += took
         return used
+
+
+def drawn_part(scene: Scene) -> Scene:
+    """What of a scene the picture depends on: all of it but the animation's table (a key set at the
+    value shown changes the table, not the picture), unless a shutter accumulates other times."""
+    animation = scene.animation
+    if animation is None or animation.shutter > 0:
+        return scene
+    return dataclasses.replace(scene, animation=None)
