@@ -248,11 +248,12 @@ def test_save_open_switch_fractal_and_a_large_screenshot(explorers, tmp_path):
     app.click(*centre(app.widget("confirm.open")))
     assert app.steady_scene(menger, "the dropped scene to open") == opened
 
-    # a screenshot twice the window's size, rendered in tiles over frames
+    # a screenshot twice the area's size, rendered in the background as Render to file does
     app.click(*centre(app.reveal("shot.2x")))
     before = set(app.shots_taken())
     app.click(*centre(app.reveal("button.screenshot2")))
-    big = wait_for(lambda: sorted(set(app.shots_taken()) - before), 60, "the large screenshot")[0]
+    wait_for(lambda: "in the background" in app.ui()["message"], 30, "the screenshot to go to the background")
+    big = wait_for(lambda: sorted(set(app.shots_taken()) - before), 240, "the large screenshot")[0]
     _, _, w, h = app.ui()["area"]  # twice the fractal area's size
     assert image(big).shape == (2 * h, 2 * w, 3)
     assert_shows_its_scene(big)

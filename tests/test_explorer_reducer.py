@@ -96,18 +96,51 @@ def test_quitting_asks_only_with_unsaved_changes(explorer):
     assert app.state.quit
 
 
-def test_a_screenshot_takes_the_finished_picture_or_renders_over_frames(explorer, tmp_path):
+def test_a_screenshot_is_the_views_own_picture_or_a_render_in_the_background(explorer, tmp_path, monkeypatch):
+    from fractalview.explorer import file_render
+
+    started = []
+
+    class Started:  # file_render.FileRender, without starting the process
+        def __init__(self, scene, output, order):
+            started.append((scene, output, order))
+            self.output = output
+
+    monkeypatch.setattr(file_render, "FileRender", Started)
     app = explorer()
-    app.apply(do.Screenshot(2))
-    job = app.state.jobs.screenshot
-    assert job is not None and "rendering a 128x72 screenshot" in app.state.messages.said
+    app.apply(do.Screenshot(1))  # the view is not sharp yet: the shot waits for it, the view goes on
+    shot = app.state.jobs.screenshot
+    assert shot is not None and shot.size == (64, 36) and shot.samples == 4 and "4 samples" in app.state.messages.said
     app.apply(do.Screenshot(1))
-    assert app.state.messages.said == "a screenshot is already being rendered"
-    app.apply(do.ScreenshotRendered(np.full((72, 128, 3), 0.5, np.float32), job.scene))
+    assert "already waiting" in app.state.messages.said
+    app.apply(do.ScreenshotRendered(np.full((36, 64, 3), 0.5, np.float32), shot.scene))
     assert app.state.jobs.screenshot is None and app.state.jobs.last_screenshot.endswith(".png")
     app.world.picture = np.full((36, 64, 3), 0.25, np.float32)
-    app.apply(do.Screenshot(1))
+    app.apply(do.Screenshot(1))  # sharp already: written at once
     assert app.state.jobs.screenshot is None and len(list((tmp_path / "shots").glob("*.png"))) == 2
+    app.apply(do.Screenshot(2))  # larger than the view: rendered in the background, as Render to file does
+    scene, output, order = started[-1]
+    assert order.size == (128, 72) and order.quality == "" and scene.quality["aa"] == 4
+    assert "background" in app.state.messages.said and app.state.jobs.file_render is not None
+
+
+def test_a_screenshot_too_large_is_refused_in_one_line(explorer):
+    app = explorer()
+    app.world.area_size = (9000, 20)
+    app.apply(do.Screenshot(2))
+    assert "screenshot size 18000x40" in app.state.messages.load_problem and app.state.jobs.file_render is None
+
+
+def test_a_screenshot_whose_view_changes_goes_to_the_background(explorer, monkeypatch):
+    from fractalview.explorer import file_render
+
+    started = []
+    monkeypatch.setattr(file_render, "FileRender", lambda scene, output, order: started.append(order) or
+                        type("Started", (), {"output": output})())
+    app = explorer()
+    app.apply(do.Screenshot(1), do.ShotOvertaken())
+    assert app.state.jobs.screenshot is None and started[0].size == (64, 36)
+    assert app.state.messages.said.startswith("the view changed before it was sharp")
 
 
 def test_the_timeline_from_a_still_scene(explorer):

@@ -429,28 +429,6 @@ def test_screenshot_folder_that_cannot_be_made_is_one_clear_error(tmp_path):
         screenshots.write(blocker / "shots", np.zeros((2, 2, 3)), scene_of("menger"))
 
 
-def test_screenshot_job_draws_every_tile_of_every_sample():
-    scene = scene_of("menger")
-    job = screenshots.ScreenshotJob(scene, (50, 30), 2, tile=16)
-    assert job.scene.quality["aa"] == 2
-    drawn = []
-
-    def draw(s, image, region, jitter, lens):
-        drawn.append((region, jitter))
-        assert (lens == (0.0, 0.0)) == (jitter == (0.0, 0.0))  # sample 0: the pixel and the lens centre
-        return np.full((region[3], region[2], 3), 1.0 if jitter == (0.0, 0.0) else 0.5, np.float32)
-
-    while not job.done:
-        job.step(draw)
-    assert job.progress == 1.0 and len(drawn) == 2 * 4 * 2
-    assert job.colour() == pytest.approx(np.full((30, 50, 3), 0.75))
-
-
-def test_screenshot_size_is_checked():
-    with pytest.raises(OutputError):
-        screenshots.ScreenshotJob(scene_of("menger"), (0, 10), 1)
-
-
 # --- bookmarks and settings -----------------------------------------------------------------------------
 
 def test_bookmarks_persist_per_fractal(tmp_path):

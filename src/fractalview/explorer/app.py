@@ -35,6 +35,7 @@ from . import (  # noqa: E402
     input,
     popups,
     reducer,
+    screenshots,
     status_bar,
     wake,
 )
@@ -50,7 +51,7 @@ from .state import ExplorerState  # noqa: E402
 from .style import apply_style  # noqa: E402
 from .surface import distance_function  # noqa: E402
 from .view_report import ViewReport  # noqa: E402
-from .viewer import Stats, Viewer  # noqa: E402
+from .viewer import Stats, Viewer, drawn_part  # noqa: E402
 
 
 STATUS_REFRESH_S = 0.25  # the status bar's numbers, four times a second: readable, and a still bar most frames
@@ -308,15 +309,19 @@ class App:
             self.view.resize(size)  # what present() shows meanwhile: the last picture, or black
             return 0.0, 0
         self._compile_shown = False
-        job = state.jobs.screenshot
         spent, jobs = self.viewer.draw(now, size, shown, state.samples,  # a new scene each frame while playing
                                        functools.partial(state.timeline.sample_scene, state.scene),  # blur
-                                       job, measure_effects=self.settings.idle_work and not self.problems(),
+                                       measure_effects=self.settings.idle_work and not self.problems(),
                                        last_input=self.input.last_event)
         if self.viewer.problem:
             state.messages.reload_problem = self.viewer.problem
-        if job is not None and job.done:
-            self.apply(do.ScreenshotRendered(job.colour(), job.scene))
+        shot = state.jobs.screenshot  # waiting for the view to have all its samples (screenshots.ViewShot)
+        if shot is not None:
+            picture = self.finished_picture(shot.scene, shot.size, shot.samples)
+            if picture is not None:
+                self.apply(do.ScreenshotRendered(picture, screenshots.shot_scene(shot.scene, shot.samples)))
+            elif drawn_part(shown) != drawn_part(shot.scene) or tuple(size) != tuple(shot.size):
+                self.apply(do.ShotOvertaken())
         return spent, jobs
 
     # --- what the reducer asks of the window (reducer.World) ---------------------------------------------
@@ -326,9 +331,6 @@ class App:
         if self.viewer.shows(scene, size) and self.scheduler.accumulated == samples and not self.programs.error:
             return self.view.read_accumulation()
         return None
-
-    def tile_side(self) -> int:
-        return self.scheduler.tile_side()
 
     def _draw_status_bar(self, now: float) -> None:
         """The bar's numbers (frame time, resolution, progress) are read anew at most every
@@ -345,7 +347,7 @@ class App:
             self.status_text = status_bar.status_text(
                 status, self.stats.frame_ms, self.area_size, drafting=self.drafting,
                 compiling=self.programs.compiles(state.shown), measuring=measuring,
-                screenshot=shot.progress if shot else None, problems=self.problems(), message=state.messages.said,
+                screenshot=status.progress if shot else None, problems=self.problems(), message=state.messages.said,
                 help_used=state.help_used)
         status_bar.draw(self.status_text, self.layout.status_bar, self.panel.widgets)
 

@@ -32,7 +32,7 @@ class Order:
     """What to render: the picture's size, a quality preset, a FORMATS key and, for an EXR, its passes."""
 
     size: tuple[int, int]
-    quality: str = "final"
+    quality: str = "final"  # "": the scene's own quality, as the view draws it (a screenshot's)
     format: str = "png"
     passes: tuple[str, ...] = ()
 
@@ -40,7 +40,7 @@ class Order:
 def command(scene_file: Path, output: Path, order: Order) -> list[str]:
     suffix, bits = FORMATS[order.format]
     args = [sys.executable, "-m", "fractalview", "render", str(scene_file), "-o", str(output),
-            "--size", f"{order.size[0]}x{order.size[1]}", "--quality", order.quality]
+            "--size", f"{order.size[0]}x{order.size[1]}"] + (["--quality", order.quality] if order.quality else [])
     if bits == 16:
         args += ["--bit-depth", "16"]
     if suffix == ".exr" and order.passes:

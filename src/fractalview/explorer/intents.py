@@ -334,6 +334,11 @@ class ScreenshotRendered:
 
 
 @dataclass(frozen=True)
+class ShotOvertaken:
+    """The view changed before a waiting screenshot (screenshots.ViewShot) was sharp."""
+
+
+@dataclass(frozen=True)
 class RenderEnded:
     written: bool
     said: str  # what it wrote, or why it did not
@@ -347,5 +352,5 @@ Intent = Union[
     SaveBookmark, GoToBookmark, GoToNumber, ForgetBookmark, Undo, Redo, SetFrameBudget, SetStillSamples,
     Open, Save, Answer, Screenshot, RenderToFile, CancelRender, EditField, ToggleHelp, TogglePanel, Quit,
     Play, Loop, Seek, StepToKey, SetKey, DeleteKey, Animate, Record,
-    FilesChanged, ScreenshotRendered, RenderEnded,
+    FilesChanged, ScreenshotRendered, ShotOvertaken, RenderEnded,
 ]

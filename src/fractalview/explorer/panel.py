@@ -284,8 +284,8 @@ class Panel:
                                 f"into {state.settings.screenshots}/")
         if self.widgets.button("Save screenshot (P)", "button.screenshot2"):
             intents.append(do.Screenshot(fields.scale))
-        if jobs.screenshot is not None:
-            imgui.progress_bar(jobs.screenshot.progress)
+        if jobs.screenshot is not None:  # the view's own picture, once it has all its samples
+            imgui.progress_bar(report.status.progress, imgui.ImVec2(-1, 0), "screenshot: the view sharpening")
         if jobs.last_screenshot:
             imgui.push_text_wrap_pos(0.0)
             imgui.text_colored(GREEN, f"wrote {jobs.last_screenshot}")

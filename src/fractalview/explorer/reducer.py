@@ -28,7 +28,7 @@ from .surface import closest_approach
 from .timeline import animated
 
 KEEPS_PROBLEM = (do.Open, do.Save, do.Screenshot, do.Answer, do.RenderToFile, do.ScreenshotRendered,
-                 do.RenderEnded, do.FilesChanged, do.Move, do.Look)  # the last failure stays said after these
+                 do.ShotOvertaken, do.RenderEnded, do.FilesChanged, do.Move, do.Look)  # the last failure stays said after these
 
 
 FIELDS = {f.name for f in dataclasses.fields(PanelFields)}
@@ -43,7 +43,6 @@ class World(Protocol):
     def finished_picture(self, scene: Scene, size: tuple[int, int], samples: int) -> Any:
         """The picture on the screen when it is `scene` at `size` with all `samples` (None: it is not)."""
 
-    def tile_side(self) -> int: ...  # the tile a screenshot renders a frame at a time
 
 
 def apply(state: ExplorerState, intent: do.Intent, world: World) -> None:
@@ -139,6 +138,11 @@ def _apply(state: ExplorerState, intent: do.Intent, world: World) -> None:
         case do.ScreenshotRendered(colour, scene):
             state.jobs.screenshot = None
             _write_screenshot(state, colour, scene)
+        case do.ShotOvertaken():
+            shot, state.jobs.screenshot = state.jobs.screenshot, None
+            if shot is not None:
+                _shot_in_background(state, shot.scene, shot.size, shot.samples,
+                                    "the view changed before it was sharp: ")
         case do.RenderToFile(order):
             _render_to_file(state, order)
         case do.CancelRender():
@@ -378,18 +382,39 @@ def _save(state: ExplorerState, path: str, overwrite: bool) -> None:
 
 
 def _screenshot(state: ExplorerState, scale: int, world: World) -> None:
+    """At the view's size, the view's own picture: now if it has all its samples, else when it has them
+    (the view goes on sharpening). Larger, a render in the background, as Render to file does."""
     if state.jobs.screenshot is not None:
-        state.messages.said = "a screenshot is already being rendered"
+        state.messages.said = "a screenshot is already waiting for the view to be sharp"
         return
     w, h = world.area_size  # the picture beside the panel, as shown
     size, samples, shown = (w * scale, h * scale), state.samples, state.shown
     finished = world.finished_picture(shown, size, samples)
     if finished is not None:
         _write_screenshot(state, finished, screenshots.shot_scene(shown, samples))
+    elif scale == 1:
+        state.jobs.screenshot = screenshots.ViewShot(shown, size, samples)
+        state.messages.said = f"screenshot: written when the view has its {samples} sample{'s' * (samples != 1)}"
     else:
-        state.jobs.screenshot = screenshots.ScreenshotJob(shown, size, samples, world.tile_side(),
-                                                          state.timeline.sampler(state.scene))
-        state.messages.said = f"rendering a {size[0]}x{size[1]} screenshot..."
+        _shot_in_background(state, shown, size, samples)
+
+
+def _shot_in_background(state: ExplorerState, scene: Scene, size: tuple[int, int], samples: int,
+                        why: str = "") -> None:
+    """A screenshot rendered by `fractalview render` in a process of its own (file_render.py), at the
+    scene's own quality with the view's samples, so the window goes on meanwhile."""
+    w, h = size
+    if not (1 <= w <= screenshots.MAX_SIDE and 1 <= h <= screenshots.MAX_SIDE):
+        raise OutputError(f"screenshot size {w}x{h}: must be between 1x1 and "
+                          f"{screenshots.MAX_SIDE}x{screenshots.MAX_SIDE}")
+    if state.jobs.file_render is not None:
+        state.messages.said = f"{why}a render to file is under way: the {w}x{h} screenshot waits for it (P again then)"
+        return
+    output = screenshots.free_path(state.settings.screenshots, scene, ".png")
+    still = dataclasses.replace(screenshots.shot_scene(scene, samples), animation=None)  # the time shown, kept
+    state.jobs.file_render = file_render.FileRender(still, output, file_render.Order(size, quality="", format="png"))
+    state.jobs.last_render = ""
+    state.messages.said = f"{why}rendering the {w}x{h} screenshot in the background, as Render to file does: {output.name}"
 
 
 def _write_screenshot(state: ExplorerState, colour, scene: Scene) -> None:

@@ -2,9 +2,10 @@
 embedded (so `fractalview SHOT.png` reopens that view), under a unique timestamped name, never
 overwriting anything.
 
-A screenshot is a job of tiles x samples drawn over several frames, so the panel keeps working while a
-large one renders; when the window already shows the converged view at the size asked for, that picture
-is written at once.
+A screenshot at the view's size is the view's own picture: written at once when the view has all its
+samples, else when it has them (ViewShot), the view sharpening meanwhile as it would. A larger one, or
+one whose view changed before it was sharp, is rendered in the background as Render to file does
+(reducer.py), while the window goes on.
 """
 
 from __future__ import annotations
@@ -12,21 +13,15 @@ from __future__ import annotations
 import os
 import time
 from pathlib import Path
-from typing import Callable
+from dataclasses import dataclass
 
 import numpy as np
 
 from ..formats.files import OutputError
 from ..model.scene import Scene
 from ..outputs.image_io import save_png
-from .progressive import jitter, lens_sample, plan_tiles
 
-TILE = 256
 MAX_SIDE = 16384
-
-# (scene, image size, region, jitter, lens point) -> the region's colour
-DrawTile = Callable[[Scene, tuple[int, int], tuple[int, int, int, int], tuple[float, float], tuple[float, float]],
-                    np.ndarray]
 
 
 def shot_scene(scene: Scene, samples: int) -> Scene:
@@ -68,36 +63,12 @@ def _names(folder: Path, scene: Scene, suffix: str, now: float | None):
         yield folder / (stem + (f"-{n}" if n > 1 else "") + suffix)
 
 
-class ScreenshotJob:
-    """Render `scene` at `size` with `samples` jittered passes, a tile per step."""
+@dataclass(frozen=True)
+class ViewShot:
+    """A screenshot at the view's own size, waiting for the view to have all its samples: it is the view's
+    own accumulation, so the view goes on sharpening and the file comes when it has (reducer.py hands it
+    to a render in the background if the view changes first)."""
 
-    def __init__(self, scene: Scene, size: tuple[int, int], samples: int, tile: int = TILE,
-                 sample_scene: Callable[[int], Scene] | None = None):
-        """sample_scene(k), when given, is the scene pass k draws (motion blur: Timeline.sample_scene)."""
-        w, h = size
-        if not (1 <= w <= MAX_SIDE and 1 <= h <= MAX_SIDE):
-            raise OutputError(f"screenshot size {w}x{h}: must be between 1x1 and {MAX_SIDE}x{MAX_SIDE}")
-        self.scene, self.size, self.samples = shot_scene(scene, samples), (w, h), samples
-        self._sample_scene = sample_scene
-        self._colour = np.zeros((h, w, 3), np.float32)
-        self._steps = [(s, region) for s in range(samples) for region in plan_tiles(size, tile)]
-        self._total = len(self._steps)
-
-    @property
-    def done(self) -> bool:
-        return not self._steps
-
-    @property
-    def progress(self) -> float:
-        return 1.0 - len(self._steps) / max(1, self._total)
-
-    def step(self, draw_tile: DrawTile) -> None:
-        sample, (x, y, w, h) = self._steps.pop(0)
-        scene = self.scene if self._sample_scene is None or sample == 0 else self._sample_scene(sample)
-        self._colour[y:y + h, x:x + w] += draw_tile(scene, self.size, (x, y, w, h), jitter(sample), lens_sample(sample))
-
-    def pixels_next(self) -> int:
-        return self._steps[0][1][2] * self._steps[0][1][3] if self._steps else 0
-
-    def colour(self) -> np.ndarray:
-        return self._colour / self.samples
+    scene: Scene  # as shown when it was asked for
+    size: tuple[int, int]
+    samples: int

@@ -18,7 +18,7 @@ from .confirm import Confirmations, unsaved_changes
 from .file_render import FileRender
 from .flight_history import FlightHistory
 from .recent_files import RecentFiles
-from .screenshots import ScreenshotJob
+from .screenshots import ViewShot
 from .settings import Settings
 from .timeline import Timeline
 from .undo import UndoStack
@@ -46,7 +46,7 @@ class Messages:
 
 @dataclass
 class Jobs:
-    screenshot: ScreenshotJob | None = None  # a screenshot being rendered over frames
+    screenshot: ViewShot | None = None  # a screenshot waiting for the view to have all its samples
     file_render: FileRender | None = None  # a render to file under way (the Files section's)
     last_screenshot: str = ""
     last_render: str = ""

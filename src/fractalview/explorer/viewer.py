@@ -1,7 +1,6 @@
 """The explorer's drawing without its window: each frame, what the progressive scheduler asks for within
 the frame budget (previews while the view moves, at the draft quality where that keeps the program;
-full-resolution tiles and anti-aliasing passes when still), a screenshot's tiles first when one is being
-taken, and in idle frames the effect-cost timing, then the programs one effect toggle away (compiled
+full-resolution tiles and anti-aliasing passes when still), and in idle frames the effect-cost timing, then the programs one effect toggle away (compiled
 and drawn once, so that a toggle does not wait for the compiler and the JIT).
 
 The window (app.py) owns one and puts its picture on the screen under the panel; `fractalview bench
@@ -75,10 +74,10 @@ class Viewer:
         self._all_warm: Scene | None = None  # a scene whose neighbours' programs are all warm
 
     def draw(self, now: float, size: tuple[int, int], scene: Scene, samples: int,
-             sample_scene: Callable[[int], Scene] | None = None, screenshot=None,
+             sample_scene: Callable[[int], Scene] | None = None,
              measure_effects: bool = True, last_input: float = -math.inf) -> tuple[float, int]:
         """This frame's draws of `scene` at `size` (seconds spent, draws made); sample_scene(k): the scene
-        accumulated pass k draws (motion blur), else the scene. A screenshot job's steps go first.
+        accumulated pass k draws (motion blur), else the scene.
         `last_input`: when the user last touched a key, the pointer or the wheel (the idle work waits)."""
         self.view.resize(size)
         pair = self.programs.get(scene)
@@ -95,8 +94,6 @@ class Viewer:
         spent, jobs = 0.0, 0
         self.problem = ""
         try:
-            if screenshot is not None:  # asked for: it goes first, the view refines with what is left
-                spent += self._screenshot_steps(screenshot, spent)
             while (job := self.scheduler.next_job(spent)) is not None:
                 t = time.perf_counter()
                 self.view.run(job, pair, preview if job.kind == "preview" else
@@ -106,7 +103,7 @@ class Viewer:
                 self.scheduler.finished(job, took)
                 spent += took
                 jobs += 1
-            if measure_effects and screenshot is None and not self.scheduler.busy \
+            if measure_effects and not self.scheduler.busy \
                     and now - last_input >= MEASURE_AFTER_S:
                 spent += self._measure_effects(scene, size, spent)
                 if not self.effect_costs.measuring and now - max(self._changed_at, last_input) >= PRECOMPILE_AFTER_S:
@@ -142,17 +139,6 @@ class Viewer:
     def drafting(self) -> bool:
         """True when previews are drawn at the draft quality."""
         return self._draft_of is not None and self._draft_of[1] is not self._draft_of[0]
-
-    def _screenshot_steps(self, job, spent: float) -> float:
-        used = 0.0
-        pair = self.programs.get(job.scene)
-        while not job.done and (used == 0.0 or spent + used + self.scheduler.cost.high * job.pixels_next()
-                                < self.scheduler.budget_s):
-            t = time.perf_counter()
-            job.step(lambda scene, image, region, jitter, lens: self.view.draw_offscreen(pair, scene, image, region,
-                                                                                      jitter, lens))
-            used += time.perf_counter() - t
-        return used
 
     def idle_work_due(self, scene: Scene, size: tuple[int, int], last_input: float,
                       measure_effects: bool = True) -> float | None:
