@@ -448,11 +448,21 @@ def run(out: Path, width: int = 1280, height: int = 720, runs: int = 1, scenes: 
     """The parts of PARTS named in `only` (default all; "idle" is commands/bench.py's, explorer_idle), their
     reports into `out` (explorer-bench.md, a section a part; .csv and .png: the sessions'); 0 on success, 1
     when a converged picture came out blank (a frame log of a black image would be fast too)."""
+    parts, out, status = set(only or PARTS), Path(out), 0
+    # the sessions' private Mesa cache lives as long as the run: the context made with it serves the later parts
+    cache = tempfile.TemporaryDirectory(prefix="fractalview-bench-explorer-mesa-")
+    try:
+        if parts & {"sessions", "iou"}:
+            status = _sessions(out, width, height, runs, scenes, "iou" in parts, cache.name)
+        _other_parts(out, parts, width, height, scenes)
+    finally:
+        cache.cleanup()
+    return status
+
+
+def _other_parts(out: Path, parts: set, width: int, height: int, scenes) -> None:
     from .. import default_renderer
 
-    parts, out, status = set(only or PARTS), Path(out), 0
-    if parts & {"sessions", "iou"}:
-        status = _sessions(out, width, height, runs, scenes, silhouettes="iou" in parts)
     machine = machine_description(default_renderer())
     md = out / "explorer-bench.md"
     if "iou" in parts:
@@ -479,7 +489,6 @@ def run(out: Path, width: int = 1280, height: int = 720, runs: int = 1, scenes: 
                                    for where in (Path(__file__).parent, Path.cwd())) if c), "unknown")
         put_section(md, "flip", explorer_orbit_flip.report(results, (width, height), commit, f"{machine}; load "
                                                            f"average {load} at the start, {_loadavg()} at the end"))
-    return status
 
 
 def put_section(path: Path, name: str, body: str) -> None:
@@ -499,28 +508,27 @@ def _sections(path: Path) -> str:
     return "".join(m.group(0) for m in re.finditer(r"<!-- part: (\w+) -->\n.*?<!-- /part: \1 -->\n", text, re.S))
 
 
-def _sessions(out: Path, width: int, height: int, runs: int, scenes, silhouettes: bool) -> int:
+def _sessions(out: Path, width: int, height: int, runs: int, scenes, silhouettes: bool, cache: str) -> int:
     """Replay the sessions, write explorer-bench.md, .csv and .png into `out`."""
     from .. import default_renderer
     from ..rendering import context
 
-    with tempfile.TemporaryDirectory(prefix="fractalview-bench-explorer-mesa-") as cache:
-        private = context._headless is None  # Mesa reads its cache's place when the context is made
-        before = os.environ.get("MESA_SHADER_CACHE_DIR")
-        if private:  # so that a rerun starts as cold as the first run, not from what the last run compiled
-            os.environ["MESA_SHADER_CACHE_DIR"] = cache
-        load = _loadavg()
-        began = time.perf_counter()
-        print(f"explorer benchmark at {width}x{height}, budget {BUDGET_S * 1000:g} ms, {SAMPLES} samples, "
-              f"{runs} round{'s' if runs != 1 else ''}")
-        rounds = measure(width, height, runs, scenes, silhouettes=silhouettes)
-        wall = time.perf_counter() - began
-        load_after = _loadavg()
-        machine = machine_description(default_renderer())
-        if private:
-            os.environ.pop("MESA_SHADER_CACHE_DIR")
-            if before is not None:
-                os.environ["MESA_SHADER_CACHE_DIR"] = before
+    private = context._headless is None  # Mesa reads its cache's place when the context is made
+    before = os.environ.get("MESA_SHADER_CACHE_DIR")
+    if private:  # so that a rerun starts as cold as the first run, not from what the last run compiled
+        os.environ["MESA_SHADER_CACHE_DIR"] = cache
+    load = _loadavg()
+    began = time.perf_counter()
+    print(f"explorer benchmark at {width}x{height}, budget {BUDGET_S * 1000:g} ms, {SAMPLES} samples, "
+          f"{runs} round{'s' if runs != 1 else ''}")
+    rounds = measure(width, height, runs, scenes, silhouettes=silhouettes)
+    wall = time.perf_counter() - began
+    load_after = _loadavg()
+    machine = machine_description(default_renderer())
+    if private:
+        os.environ.pop("MESA_SHADER_CACHE_DIR")
+        if before is not None:
+            os.environ["MESA_SHADER_CACHE_DIR"] = before
     cache_note = ("a fresh private Mesa shader cache for the run (MESA_SHADER_CACHE_DIR)" if private else
                   "the process's Mesa shader cache (its GL context was made before the run)")
     blank = write(rounds, out, (width, height), f"{machine}. Load average (1, 5, 15 min) {load} at the start, "
@@ -564,7 +572,7 @@ def _median_rows(rows: list[dict]) -> list[dict]:
         for key, value in row.items():
             numbers = [g[key] for g in group if isinstance(g[key], (int, float)) and not isinstance(g[key], bool)]
             if isinstance(value, (int, float)) and key != "round" and numbers:
-                row[key] = round(statistics.median(numbers), 2)
+                row[key] = round(statistics.median(numbers), 3 if key.startswith("iou") else 2)
         merged.append(row)
     return merged
 
@@ -703,8 +711,8 @@ def _report(rows, machine: str, size, runs: int) -> str:
         "## Headless and the window",
         "",
         "The window's frame adds input, the imgui panel (a few hundred GL calls through PyOpenGL), imgui's draw "
-        "and the swap to what is timed here: about 25 ms a frame at 1280x720 under Xvfb on this machine "
-        "(measured once, from the window's frame log while flying). The scheduler counts that as overhead and "
+        "and the swap to what is timed here: part by part in the real window's section below (`--only window`). "
+        "The scheduler counts that as overhead and "
         "gives the fractal that much less of the budget (at least 40% of it), so in the window a frame lasts "
         "about as long as here, but previews have about a third fewer pixels and convergence takes about "
         "budget / (budget - overhead) times as long, where draws dominate. `FRACTALVIEW_FRAME_LOG` writes the "
