@@ -16,6 +16,20 @@ from panel_frames import WINDOW, Explorer
 SIZE = (900, 700)
 
 
+class CanvasView:
+    """What the cache asks of gl_view.GLView: its display, how many displays it made, show()."""
+
+    def __init__(self, display, made: int = 1):
+        self.display_fbo, self.displays_made = display, made
+        self.lacking, self.shown = [], []
+
+    def screen_lacks(self, rect) -> None:
+        self.lacking.append(rect)
+
+    def show(self, size, everything: bool = False) -> None:
+        self.shown.append(everything)
+
+
 class RecordingBackend:
     def __init__(self):
         self.drawn: list[list[str]] = []
@@ -44,19 +58,21 @@ def test_an_unchanged_panel_is_not_drawn_again_and_a_changed_one_is(renderer, tm
         backend = RecordingBackend()
         cache = PanelCache(renderer.ctx, backend)
         canvas = renderer.ctx.framebuffer(color_attachments=[renderer.ctx.texture(SIZE, 4)])
-        shown = []
+        view = CanvasView(canvas)
         for _ in range(2):  # imgui lays a window out in its first frames
             data, _ = _draw_frame(app)
-            cache.render(data, SIZE, canvas, 1, lambda: shown.append(1), canvas)
-        settled, drawn = cache.redrawn, len(backend.drawn)
+            cache.render(data, SIZE, view, canvas)
+        settled, drawn, lacking = cache.redrawn, len(backend.drawn), len(view.lacking)
         for _ in range(3):
             data, _ = _draw_frame(app)
-            cache.render(data, SIZE, canvas, 1, lambda: shown.append(1), canvas)
-        assert len(shown) == 5  # the canvas went to the window every frame
+            cache.render(data, SIZE, view, canvas)
+        assert len(view.shown) == 5  # the canvas went to the window every frame
         assert cache.redrawn == settled and cache.kept == 3
         assert all(PANEL not in names for names in backend.drawn[drawn:])  # nothing of the panel drawn again
+        assert len(view.lacking) == lacking  # and nothing of it copied to the window again
+        view.displays_made = 2  # a new canvas: its panel is gone
         data, _ = _draw_frame(app)
-        cache.render(data, SIZE, canvas, 2, lambda: None, canvas)  # a new canvas: its panel is gone
+        cache.render(data, SIZE, view, canvas)
         assert cache.redrawn == settled + 1
         from imgui_bundle import imgui
 
@@ -64,7 +80,7 @@ def test_an_unchanged_panel_is_not_drawn_again_and_a_changed_one_is(renderer, tm
         imgui.get_io().add_mouse_pos_event(x + w / 2, y + h / 2)  # hovered: the button is drawn lit
         for _ in range(2):
             data, _ = _draw_frame(app)
-            cache.render(data, SIZE, canvas, 2, lambda: None, canvas)
+            cache.render(data, SIZE, view, canvas)
         assert cache.redrawn == settled + 2
     finally:
         app.close()
@@ -94,7 +110,9 @@ def test_the_docked_windows_are_drawn_into_the_canvas_and_nothing_else(renderer,
         canvas.clear(0.0, 1.0, 0.0, 1.0)
         cache = PanelCache(ctx, RecordingBackend())
         data, _ = _draw_frame(app)
-        cache.render(data, SIZE, canvas, 1, lambda: None, canvas)
+        view = CanvasView(canvas)
+        cache.render(data, SIZE, view, canvas)
+        assert view.lacking and view.shown == [False]  # what changed, for a window that keeps its pixels
         pixels = np.frombuffer(canvas.read(components=3), np.uint8).reshape(SIZE[1], SIZE[0], 3)
         _, _, pw, _ = app.widgets()["panel"]
         assert (pixels[:, int(pw) + 20:, 1] == 255).all()  # the area, green as it was

@@ -27,6 +27,7 @@ from ..model.scene import Scene  # noqa: E402
 from ..rendering.context import ContextError  # noqa: E402
 from ..rendering.renderer import Renderer  # noqa: E402
 from . import (  # noqa: E402
+    back_buffer,
     back_out_prompt,
     confirm_dialog,
     gamepad,
@@ -99,6 +100,7 @@ class App:
         self.ctx = moderngl.create_context()
         self.renderer = Renderer(self.ctx)
         self.viewer = Viewer(self.ctx, self.renderer, self.settings.budget_s)
+        self.viewer.view.screen_kept = back_buffer.kept_across_swaps(self.ctx, self.window)  # write what changed
         imgui.create_context()
         apply_style()
         imgui.get_io().set_ini_filename(None)
@@ -260,9 +262,7 @@ class App:
         imgui.render()  # after the draws, so that the status bar tells what this frame did
         _ = self.ctx.error  # clear anything moderngl left, before PyOpenGL runs
         drawn = fb[0] > 0 and fb[1] > 0
-        self.panel_cache.render(imgui.get_draw_data(), fb, self.view.display_fbo if drawn else None,
-                                self.view.displays_made, functools.partial(self.view.show, fb) if drawn else _nothing,
-                                self.ctx.screen)
+        self.panel_cache.render(imgui.get_draw_data(), fb, self.view if drawn else None, self.ctx.screen)
         parts.lap("imgui")
         glfw.swap_buffers(self.window)
         parts.lap("swap")
@@ -327,8 +327,9 @@ class App:
     # --- what the reducer asks of the window (reducer.World) ---------------------------------------------
 
     def finished_picture(self, scene: Scene, size: tuple[int, int], samples: int):
-        """The accumulated picture when it is `scene` at `size` with all its samples, else None."""
-        if self.viewer.shows(scene, size) and self.scheduler.accumulated == samples and not self.programs.error:
+        """The accumulated picture when it is `scene` at `size` with all its samples, else None (after a
+        shader error, the last good program's: what the window shows)."""
+        if self.viewer.shows(scene, size) and self.scheduler.accumulated == samples:
             return self.view.read_accumulation()
         return None
 
@@ -397,13 +398,23 @@ class App:
         return self.area_viewport[2:]
 
     def _distance(self, point) -> float:
-        """The shown scene's DE at a point, by the GPU probe (surface.py), kept per scene structure."""
+        """The shown scene's DE at a point, by the GPU probe (surface.py), kept per scene structure; the
+        last point's answer is kept too (a frame asks at the camera twice: to move, then to track it)."""
         scene = self.state.shown
-        key = (scene.fractal, repr(scene.params), repr(scene.hybrid), repr(scene.objects),
-               scene.quality["iterations"])
-        if self._distance_for is None or self._distance_for[0] != key:
-            self._distance_for = (key, distance_function(scene, self.renderer.probe, self.renderer.probe_bound))
-        return self._distance_for[1](point)
+        if self._distance_for is None or self._distance_for[0] is not scene:
+            key = (scene.fractal, repr(scene.params), repr(scene.hybrid), repr(scene.objects),
+                   scene.quality["iterations"])
+            if self._distance_for is None or self._distance_for[1] != key:
+                self._distance_for = (scene, key, distance_function(scene, self.renderer.probe,
+                                                                    self.renderer.probe_bound), None)
+            else:
+                self._distance_for = (scene, *self._distance_for[1:])
+        scene_, key, function, last = self._distance_for
+        where = tuple(float(v) for v in point)
+        if last is None or last[0] != where:
+            last = (where, function(point))
+            self._distance_for = (scene_, key, function, last)
+        return last[1]
 
     # --- for automation: the frame log and the widget map -------------------------------------------------
 
@@ -448,10 +459,6 @@ class App:
         text = self.status_text
         return {"area": self.layout.area.as_list(), "image": list(self.view.size), "collapsed": self.layout.collapsed,
                 "status_bar": {"state": text.state, "note": text.note} if text else None}
-
-
-def _nothing() -> None:
-    pass
 
 
 def _glfw_error() -> str:

@@ -68,6 +68,8 @@ class GLView:
         self._dirty: list[int] | None = None  # x0, y0, x1, y1 (GL, from the bottom) to recompose
         self._display_at: tuple | None = None  # (framebuffer size, area origin) the display was made for
         self.displays_made = 0  # how many displays were made: what was drawn beside the area is gone with one
+        self.screen_kept = False  # the window's back buffer keeps its pixels across a swap (back_buffer.py)
+        self._on_screen: list[tuple[int, int, int, int]] | None = None  # display rects the window lacks; None: all
 
     # --- buffers ------------------------------------------------------------------------------------
 
@@ -109,6 +111,7 @@ class GLView:
         self.display_fbo.clear(0.0, 0.0, 0.0, 1.0)
         self._display_at = (framebuffer_size, origin)
         self.displays_made += 1
+        self._on_screen = None
         self._touch(0, 0, *self.size)
 
     def _release_display(self) -> None:
@@ -240,6 +243,7 @@ class GLView:
         if self._dirty is not None:
             x0, y0, x1, y1 = self._dirty
             self._dirty = None
+            self.screen_lacks((origin[0] + x0, origin[1] + y0, x1 - x0, y1 - y0))
             self.display_fbo.use()
             self.ctx.viewport = (origin[0] + x0, origin[1] + y0, x1 - x0, y1 - y0)
             self.accum.use(0)
@@ -266,18 +270,31 @@ class GLView:
         """Only the preview is shown (moving): nothing accumulated, nothing fading in, no reprojection."""
         return self._accum_empty and not self._fading and not self.reprojection.shown
 
-    def show(self, framebuffer_size: tuple[int, int]) -> None:
-        """The display onto the window: one copy, the cheapest fill llvmpipe has. While previewing,
-        the preview is scaled straight onto the window's area and the display gives the rest (the
-        panel, the status bar): every pixel of the window is written once a frame either way."""
-        if self.previewing and self._display_at is not None:
-            fb, origin = self._display_at
-            area = (*origin, *self.size)
-            blit(self.preview_fbo, (0, 0, *self.preview_size), self.screen, area)
-            for rect in _around(area, fb):
+    def screen_lacks(self, rect: tuple[int, int, int, int]) -> None:
+        """The display changed in `rect` (GL pixels of the window): show() copies it to a kept window."""
+        if self._on_screen is not None:
+            self._on_screen.append(rect)
+
+    def show(self, framebuffer_size: tuple[int, int], everything: bool = False) -> None:
+        """The display onto the window: one copy, the cheapest fill llvmpipe has. While previewing, the
+        preview is scaled straight onto the window's area and the display gives the rest (the panel, the
+        status bar). Where the window keeps its pixels across a swap (screen_kept), only what changed is
+        written; else, or with `everything` (an overlay was drawn over the area), every pixel, every frame."""
+        if self._display_at is None:
+            return
+        fb, origin = self._display_at
+        area = (*origin, *self.size)
+        lacking = None if everything or not self.screen_kept else self._on_screen
+        self._on_screen = []
+        if self.previewing:
+            for rect in _around(area, fb) if lacking is None else [r for r in lacking if not _inside(r, area)]:
                 blit(self.display_fbo, rect, self.screen, rect, linear=False)
-        else:
+            blit(self.preview_fbo, (0, 0, *self.preview_size), self.screen, area)  # last: over any fringe
+        elif lacking is None:
             self.ctx.copy_framebuffer(self.screen, self.display_fbo)
+        else:
+            for rect in lacking:
+                blit(self.display_fbo, rect, self.screen, rect, linear=False)
         self.screen.use()  # imgui's windows are drawn next, into the window
         self.ctx.viewport = (0, 0, *framebuffer_size)
 
@@ -331,3 +348,9 @@ def _around(area: tuple[int, int, int, int], size: tuple[int, int]) -> list[tupl
     width, height = size
     rects = [(0, 0, x, height), (x + w, 0, width - x - w, height), (x, 0, w, y), (x, y + h, w, height - y - h)]
     return [r for r in rects if r[2] > 0 and r[3] > 0]
+
+
+def _inside(rect: tuple[int, int, int, int], area: tuple[int, int, int, int]) -> bool:
+    x, y, w, h = rect
+    ax, ay, aw, ah = area
+    return ax <= x and ay <= y and x + w <= ax + aw and y + h <= ay + ah

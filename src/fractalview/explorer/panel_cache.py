@@ -34,25 +34,28 @@ class PanelCache:
         self._signatures: dict[str, tuple] = {}  # per docked window: what it drew when last drawn
         self.redrawn = 0  # frames the panel was drawn (for the tests and the bench)
         self.kept = 0  # frames its picture was kept
+        self._over = False  # windows were drawn over the area last frame (popups, tooltips, overlays)
 
-    def render(self, draw_data, framebuffer_size: tuple[int, int], canvas, canvas_made: int, show, screen) -> None:
-        """Draw imgui's frame. `canvas`: the framebuffer copied onto the window by show() (the view's
-        display); `canvas_made`: a count that changes when the canvas is made anew (what was drawn in it
-        beside the area is gone); `screen`: the window's framebuffer, for what is drawn every frame."""
+    def render(self, draw_data, framebuffer_size: tuple[int, int], view, screen) -> None:
+        """Draw imgui's frame onto `screen`, the window's framebuffer. `view`: the GLView whose display
+        is copied onto the window by its show() (None: nothing is drawn this frame, a minimised window)."""
         groups: dict[str, list] = {}
         others = []
         for dl in draw_data.cmd_lists:
             owner = self._owner(dl)
             (groups.setdefault(owner, []) if owner is not None else others).append(dl)
-        if PANEL not in groups or min(framebuffer_size) <= 0:  # no panel (F1), or a minimised window
-            show()
+        was_over, self._over = self._over, bool(others)  # drawn over the area now or a frame ago: all of it again
+        over = bool(others)
+        if view is None or PANEL not in groups or min(framebuffer_size) <= 0:  # minimised, or no panel (F1)
+            if view is not None:
+                view.show(framebuffer_size, everything=True)
             self.backend.render(draw_data)
             return
         self._fit(framebuffer_size)
         scale = tuple(draw_data.framebuffer_scale)
         for owner, lists in groups.items():  # each docked window apart: the bar's numbers leave the panel be
             rect = _bounds(lists, framebuffer_size, scale)  # before the backend scales them
-            signature = (framebuffer_size, canvas_made, rect, tuple(_checksum(dl) for dl in lists))
+            signature = (framebuffer_size, view.displays_made, rect, tuple(_checksum(dl) for dl in lists))
             if signature == self._signatures.get(owner):
                 self.kept += owner == PANEL
                 continue
@@ -63,8 +66,9 @@ class PanelCache:
             self._fbo.clear(0.0, 0.0, 0.0, 1.0, viewport=rect)  # as the window is where they lie: black
             self._fbo.use()
             self.backend.render(_subset(draw_data, lists))
-            blit(self._fbo, rect, canvas, rect, linear=False)
-        show()
+            blit(self._fbo, rect, view.display_fbo, rect, linear=False)
+            view.screen_lacks(rect)
+        view.show(framebuffer_size, everything=over or was_over)
         if others:
             self.backend.render(_subset(draw_data, others))
 
