@@ -16,7 +16,7 @@ from fractalview.explorer.layout import (
     panel_width,
     viewport,
 )
-from fractalview.explorer.progressive import Status
+from fractalview.explorer.progressive import MOVING, Status
 from fractalview.explorer.status_bar import ELLIPSIS, HELP_HINT, fit, status_text
 from conftest import scene_of
 
@@ -162,3 +162,8 @@ def test_the_picture_lands_at_the_area_in_the_window(renderer):
     renderer.target(1, 1).use()
     screen.color_attachments[0].release()
     screen.release()
+
+
+def test_a_moving_view_says_no_sample_count():
+    text = status_text(Status(MOVING, 0.0, 3, 4, (86, 63)), 60.0, (914, 674), drafting=True)
+    assert "samples" not in text.state and "86x63 of 914x674" in text.state

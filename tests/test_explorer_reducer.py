@@ -221,3 +221,16 @@ def test_an_object_picked_in_the_view_opens_in_the_panel_even_with_its_section_c
     app.apply(do.SelectObject(None))  # a click on the sky: nothing selected, nothing folded
     app.frame()
     assert app.state.selected_object is None and "object.objects[2].shown" in app.widgets()
+
+
+def test_a_selection_goes_when_the_tree_it_was_picked_in_changes(explorer):
+    app = explorer("csg_on_ground")
+    app.apply(do.SelectObject("objects[1]"))
+    app.apply(do.HideObject("objects[1]", True))
+    assert app.state.selected_object == "objects[1]"  # hidden: the same object, in the same place
+    app.apply(do.RemoveObject("objects[0]"))  # objects[1] is now another object
+    assert app.state.selected_object is None
+    app.apply(do.SelectObject("objects[0]"), do.Undo())
+    assert app.state.selected_object is None
+    app.apply(do.SelectObject("objects[0]"), do.Open(MENGER), do.Answer(OPEN_ANYWAY))
+    assert app.state.scene.fractal == "menger" and app.state.selected_object is None

@@ -119,3 +119,27 @@ def test_the_docked_windows_are_drawn_into_the_canvas_and_nothing_else(renderer,
         assert (pixels[:, : int(pw) - 2, 1] == 0).all()  # the panel's rectangle: black (nothing drawn)
     finally:
         app.close()
+
+
+def test_the_status_bars_rectangle_stops_at_the_areas_last_row(tmp_path):
+    """Its picture is cleared and copied by this rectangle: a row more was the area's, drawn black."""
+    from imgui_bundle import imgui
+
+    from fractalview.explorer import status_bar
+
+    app = Explorer(scene_of("mandelbulb"), tmp_path)
+    try:
+        app.panel()
+        imgui.get_io().display_size = imgui.ImVec2(*SIZE)
+        layout = arrange(SIZE, None, False, 40.0)
+        text = status_bar.status_text(Status(CONVERGED, 1.0, 4, 4, (64, 36)), 16.0, (64, 36))
+        for _ in range(2):
+            imgui.new_frame()
+            status_bar.draw(text, layout.status_bar, app.panel().widgets)
+            imgui.render()
+        lists = {dl._owner_name: dl for dl in imgui.get_draw_data().cmd_lists}
+        x, y, w, h = _bounds([lists["##status_bar"]], SIZE, (1.0, 1.0))
+        assert y + h <= SIZE[1] - layout.status_bar.y  # GL rows from the bottom: not into the area above
+        assert x >= layout.status_bar.x
+    finally:
+        app.close()

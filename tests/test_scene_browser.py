@@ -148,3 +148,23 @@ def test_the_cells_of_a_row_are_of_one_height(browser):
     assert len(heights) > 1  # some row holds a longer name than another: the padding is what is tested
     for y, row in rows.items():
         assert len({h for h, _ in row}) == 1, row
+
+
+def test_pictures_left_for_later_frames_keep_the_window_awake():
+    from fractalview.explorer.scene_browser import LOADS_PER_FRAME, Thumbnails
+
+    class Context:  # textures made of nothing: what counts is how many a frame asks for
+        def texture(self, size, components, data):
+            return object()
+
+    paths = [entry.thumbnail for entry in shipped_scenes() if entry.thumbnail is not None]
+    assert len(paths) > LOADS_PER_FRAME
+    thumbnails = Thumbnails()
+    frames = 0
+    while True:
+        thumbnails.new_frame()
+        shown = [thumbnails.get(Context(), path) for path in paths]
+        frames += 1
+        if not thumbnails.waiting:
+            break
+    assert all(shown) and frames == -(-len(paths) // LOADS_PER_FRAME)

@@ -21,8 +21,11 @@ void main() {
     vec2 p = clamp(at / u_size * u_preview_size, vec2(0.5), min(u_preview_size + 0.5, u_size - 0.5));
     vec3 preview = texture(u_preview, p / u_size).rgb;
     vec4 history = u_history_shown ? texelFetch(u_history, ivec2(at), 0) : vec4(0.0);
-    preview = history.a > 0.5 ? history.rgb : preview;
+    bool held = history.a > 0.5;
+    preview = held ? history.rgb : preview;
     vec4 a = u_accumulating ? texelFetch(u_accum, ivec2(at), 0) : vec4(0.0);
-    float shown = a.a > 0.0 ? clamp((u_now - texelFetch(u_drawn_at, ivec2(at), 0).r) / u_fade, 0.0, 1.0) : 0.0;
+    // the fade hides the step from a coarse preview; from the reprojected picture there is none to hide
+    float fade = held ? 1.0 : clamp((u_now - texelFetch(u_drawn_at, ivec2(at), 0).r) / u_fade, 0.0, 1.0);
+    float shown = a.a > 0.0 ? fade : 0.0;
     colour = vec4(mix(preview, a.rgb / max(a.a, 1.0), shown), 1.0);
 }

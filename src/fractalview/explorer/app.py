@@ -214,7 +214,7 @@ class App:
         queued = imgui.get_current_context().input_events_queue.size() > 0
         return not (queued or self.scheduler.busy or self.view.fading or state.jobs.screenshot or measuring
                     or self.input.held or state.undo.current != state.scene or state.timeline.playing
-                    or self._compile_shown)
+                    or self._compile_shown or self.panel.browser.thumbnails.waiting)
 
     def frame(self, now: float, dt: float) -> tuple[float, int]:
         state = self.state

@@ -39,6 +39,7 @@ class Panel:
     def draw(self, state, report) -> list:
         intents: list = []
         self.widgets.rects = {}
+        self.browser.thumbnails.new_frame()  # every frame, shown or not: what waits is this frame's to say
         if not state.panel_visible:
             return intents
         dock.place_panel(report.layout.panel)  # docked on the left; the fractal is drawn beside it

@@ -108,7 +108,8 @@ def _checksum(dl) -> tuple:
 
 def _bounds(lists, framebuffer_size: tuple[int, int], scale: tuple[float, float]) -> tuple[int, int, int, int] | None:
     """The pixels the lists draw into, in GL pixels from the bottom: the box around their vertices
-    (a pixel more on each side, for the antialiased fringe) within the union of their clip rectangles,
+    (the antialiased fringe's are vertices too; a pixel more would be the area's: the status bar's top
+    edge is the area's last row) within the union of their clip rectangles,
     times the framebuffer's scale. Not the clip rectangles alone: a list may clip to the whole window
     (the splitter's does), and what lies outside its window is the fractal's."""
     x0 = y0 = float("inf")
@@ -121,7 +122,7 @@ def _bounds(lists, framebuffer_size: tuple[int, int], scale: tuple[float, float]
             raw = ctypes.string_at(dl.vtx_buffer.data_address(), count * imgui.VERTEX_SIZE)
             xy = np.frombuffer(raw, np.float32).reshape(count, imgui.VERTEX_SIZE // 4)[:, :2]
             lo, hi = xy.min(axis=0), xy.max(axis=0)
-            x0, y0, x1, y1 = min(x0, lo[0] - 1), min(y0, lo[1] - 1), max(x1, hi[0] + 1), max(y1, hi[1] + 1)
+            x0, y0, x1, y1 = min(x0, lo[0]), min(y0, lo[1]), max(x1, hi[0]), max(y1, hi[1])
         for c in dl.cmd_buffer:
             a, b, c_, d = c.clip_rect
             cx0, cy0, cx1, cy1 = min(cx0, a), min(cy0, b), max(cx1, c_), max(cy1, d)

@@ -46,8 +46,11 @@ class World(Protocol):
 
 
 def apply(state: ExplorerState, intent: do.Intent, world: World) -> None:
+    tree = _tree(state.scene)
     try:
         _apply(state, intent, world)
+        if state.selected_object is not None and _tree(state.scene) != tree:
+            state.selected_object = None  # a path names a place in the tree it was picked in
     except (SceneError, OutputError) as exc:
         state.messages.said, state.messages.load_problem = "", str(exc)
     else:
@@ -177,6 +180,14 @@ def _apply(state: ExplorerState, intent: do.Intent, world: World) -> None:
 
 
 # --- editing ----------------------------------------------------------------------------------------------
+
+
+def _tree(scene: Scene) -> tuple:
+    """The objects' tree, kinds and names depth first: what an object's path refers to."""
+    def walk(objects) -> tuple:
+        return tuple((obj.kind, obj.name, walk(obj.objects)) for obj in objects)
+    return walk(scene.objects)
+
 
 
 def _set(state: ExplorerState, where: tuple[str, ...], key: str, value) -> None:
@@ -366,6 +377,7 @@ def _open(state: ExplorerState, path: str, running: bool = False, discard: bool 
     state.undo.push(scene)
     state.saved_scene = scene
     state.flight.forget()
+    state.selected_object = None
     state.fields.save_path = save_path(scene, path)
     state.messages.load_problem, state.messages.said = "", f"opened {path}"
 

@@ -33,14 +33,17 @@ class Thumbnails:
         self._textures: dict[Path, object] = {}
         self._broken: set[Path] = set()
         self._budget = LOADS_PER_FRAME
+        self.waiting = False  # pictures were left for the next frame: the window must not sleep yet
 
     def new_frame(self) -> None:
-        self._budget = LOADS_PER_FRAME
+        self._budget, self.waiting = LOADS_PER_FRAME, False
 
     def get(self, ctx, path: Path | None):
         if ctx is None or path is None or path in self._broken:  # no context: a panel drawn in a test
             return None
-        if path not in self._textures and self._budget > 0:
+        if path not in self._textures and self._budget <= 0:
+            self.waiting = True
+        elif path not in self._textures:
             self._budget -= 1
             try:
                 self._textures[path] = _texture(ctx, path)
@@ -81,7 +84,6 @@ class SceneBrowser:
             return
         if self._entries is None:
             self._entries = shipped_scenes()
-        self.thumbnails.new_frame()
         self._grid(panel, intents)
         imgui.separator_text("Recent files")
         recent = state.recent.existing()

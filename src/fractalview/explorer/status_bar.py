@@ -44,7 +44,8 @@ def status_text(status: Status, frame_ms: float, area: tuple[int, int], *, draft
     """What the bar says. `area`: the fractal area's size in pixels; `screenshot`: a screenshot's
     progress (0..1) while one is rendered; `help_used`: the help overlay has been opened (else the
     note says how to open it, before the message; a problem, in red, takes the line alone)."""
-    parts = [_phase(status, drafting), f"{frame_ms:.0f} ms/frame", _resolution(status, area), _samples(status)]
+    parts = [_phase(status, drafting), f"{frame_ms:.0f} ms/frame", _resolution(status, area)]
+    parts += [part for part in (_samples(status),) if part]
     if compiling:
         parts.append("compiling")
     if measuring:
@@ -85,6 +86,8 @@ def _resolution(status: Status, area: tuple[int, int]) -> str:
 def _samples(status: Status) -> str:
     if status.phase == CONVERGED:
         return f"{status.samples} sample{'s' if status.samples != 1 else ''}"
+    if status.phase == MOVING:
+        return ""  # a preview is one draft sample: a count of the last still view's would mislead
     return f"samples {status.sample}/{status.samples}"
 
 
