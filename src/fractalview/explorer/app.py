@@ -14,9 +14,12 @@ import signal
 import time
 from pathlib import Path
 
+import sys
+
 import OpenGL
 
-OpenGL.ERROR_CHECKING = False  # imgui's backend calls PyOpenGL a few hundred times a frame
+if "OpenGL.GL" not in sys.modules:  # read at the first import of an API: where a test imported one first, too late
+    OpenGL.ERROR_CHECKING = False  # imgui's backend calls PyOpenGL a few hundred times a frame
 
 import glfw  # noqa: E402
 import moderngl  # noqa: E402

@@ -5,12 +5,12 @@ On llvmpipe a blit is the cheapest way to fill pixels: scaling a preview up to a
 
 from __future__ import annotations
 
-from OpenGL import GL
-
 
 def blit(source, src: tuple[int, int, int, int], target, dst: tuple[int, int, int, int], linear: bool = True) -> None:
     """(x, y, w, h) of `source` onto (x, y, w, h) of `target`, in GL pixels (y from the bottom); both
     moderngl framebuffers. `target` is left bound, through moderngl, which keeps track of what is."""
+    from OpenGL import GL  # here: app.py turns PyOpenGL's error checks off before its first import
+
     GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, source.glo)
     GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, target.glo)
     sx, sy, sw, sh = src

@@ -46,11 +46,11 @@ class World(Protocol):
 
 
 def apply(state: ExplorerState, intent: do.Intent, world: World) -> None:
-    tree = _tree(state.scene)
+    hierarchy = _hierarchy(state.scene)
     try:
         _apply(state, intent, world)
-        if state.selected_object is not None and _tree(state.scene) != tree:
-            state.selected_object = None  # a path names a place in the tree it was picked in
+        if state.selected_object is not None and _hierarchy(state.scene) != hierarchy:
+            state.selected_object = None  # a path names a place in the hierarchy it was picked in
     except (SceneError, OutputError) as exc:
         state.messages.said, state.messages.load_problem = "", str(exc)
     else:
@@ -182,8 +182,8 @@ def _apply(state: ExplorerState, intent: do.Intent, world: World) -> None:
 # --- editing ----------------------------------------------------------------------------------------------
 
 
-def _tree(scene: Scene) -> tuple:
-    """The objects' tree, kinds and names depth first: what an object's path refers to."""
+def _hierarchy(scene: Scene) -> tuple:
+    """The hierarchy of objects, kinds and names depth first: what an object's path refers to."""
     def walk(objects) -> tuple:
         return tuple((obj.kind, obj.name, walk(obj.objects)) for obj in objects)
     return walk(scene.objects)
