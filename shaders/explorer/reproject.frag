@@ -41,6 +41,7 @@ void main() {
     vec2 here = gl_FragCoord.xy;
     vec2 q = here / u_size * u_anchor_size;
     vec4 found = vec4(0.0);
+    vec2 at = q;  // where in the anchor this pixel's point lies, to sub-pixel accuracy once found
     float miss = 1e9;
     for (int i = 0; i < STEPS; i++) {
         ivec2 texel = ivec2(floor(q));
@@ -54,8 +55,12 @@ void main() {
         vec2 landed = project(v, u_size, u_new_forward, u_new_right, u_new_up, u_new_tan);
         miss = distance(landed, here);
         found = a;
+        at = vec2(texel) + 0.5 + (here - landed) * (u_anchor_size.y / u_size.y);  // the motion is near a shift
         if (miss < ACCEPT_PX) break;
         q += (here - landed) * (u_anchor_size.y / u_size.y);
     }
-    colour = miss < ACCEPT_PX ? vec4(found.rgb / found.a, 1.0) : vec4(0.0);
+    // sampled between the anchor's pixels where the point lies (the anchor filters linearly): a nearest
+    // pixel is up to half a pixel off, which shows on every edge
+    vec4 between = texture(u_anchor, at / u_anchor_size);
+    colour = miss < ACCEPT_PX ? vec4(between.rgb / max(between.a, 1e-6), 1.0) : vec4(0.0);
 }

@@ -91,7 +91,7 @@ def measure(ctx, paths, size: tuple[int, int]) -> list[dict]:
 def report(results: list[dict], size, commit: str, machine: str) -> str:
     marks = sorted({m for r in results for m in r["flip"]})
     lines = [
-        f"## After a small orbit step: FLIP against the converged new view (baseline, commit {commit})",
+        f"## After a small orbit step: FLIP against the converged new view (commit {commit})",
         "",
         f"Headless at {size[0]}x{size[1]}, the explorer's defaults (Viewer, its budget and samples): the scene's "
         f"view converged (the orbit target picked first), one orbit step of the bench's orbit ({ORBIT_PX:g} px), "

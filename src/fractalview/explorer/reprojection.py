@@ -41,6 +41,8 @@ class Reprojection:
         if self.anchor_size != size:
             self._release_anchor()
             colour = self.ctx.texture(size, 4, dtype="f4")
+            colour.filter = (moderngl.LINEAR, moderngl.LINEAR)  # sampled between pixels (reproject.frag)
+            colour.repeat_x = colour.repeat_y = False
             depth = self.ctx.texture(size, 1, dtype="f4")
             self._anchor = (colour, depth, self.ctx.framebuffer(color_attachments=[colour, depth]))
             self.anchor_size = size
