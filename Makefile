@@ -23,7 +23,7 @@ run: $(STAMP)
 TEST_PROCESSES ?= 2
 
 test: $(STAMP)
-	$(BIN)/python -m pytest -q -n $(TEST_PROCESSES) --dist loadfile
+	$(BIN)/python -m pytest -q -n $(TEST_PROCESSES) --dist loadgroup
 
 reference-images: $(STAMP)
 	$(BIN)/python tests/reference_images.py

@@ -123,6 +123,15 @@ def imgui_frames():
 
 # --- the real explorer under Xvfb (e2e_x11.py): one X server and one snapshot of the checkout a run ----------
 
+def pytest_collection_modifyitems(config, items):
+    """Under pytest-xdist's loadgroup (the Makefile's): every test that drives the real explorer goes to one
+    worker, so the run starts one X server (the x fixture lives a process); every other file keeps to one
+    worker, as loadfile had it (its module fixtures made once)."""
+    for item in items:
+        group = "x11" if "x" in getattr(item, "fixturenames", ()) else item.nodeid.split("::")[0]
+        item.add_marker(pytest.mark.xdist_group(group))
+
+
 @pytest.fixture(scope="session")
 def x():
     from e2e_x11 import XServer
