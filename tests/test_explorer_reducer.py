@@ -234,3 +234,14 @@ def test_a_selection_goes_when_the_tree_it_was_picked_in_changes(explorer):
     assert app.state.selected_object is None
     app.apply(do.SelectObject("objects[0]"), do.Open(MENGER), do.Answer(OPEN_ANYWAY))
     assert app.state.scene.fractal == "menger" and app.state.selected_object is None
+
+
+def test_each_edit_of_objects_and_lights_takes_its_fields_in_order():
+    import inspect
+
+    from fractalview.explorer.reducer import SCENE_EDITS
+
+    for kind, edit in SCENE_EDITS.items():
+        declared = [f.name for f in __import__("dataclasses").fields(kind)]
+        taken = list(inspect.signature(edit).parameters)[1:]  # after the scene
+        assert taken == declared, (kind, declared, taken)  # passed by position: the same names, in order

@@ -33,6 +33,17 @@ KEEPS_PROBLEM = (do.Open, do.Save, do.Screenshot, do.Answer, do.RenderToFile, do
 
 FIELDS = {f.name for f in dataclasses.fields(PanelFields)}
 
+# the edits that are a function of model/ taking the scene and the intent's fields, in their order
+SCENE_EDITS = {
+    do.AddObject: object_edits.add_object, do.RemoveObject: object_edits.remove_object,
+    do.DuplicateObject: object_edits.duplicate_object, do.MoveObject: object_edits.move_object,
+    do.HideObject: object_edits.set_hidden, do.SetOperator: object_edits.set_operator,
+    do.AddModifier: object_edits.add_modifier, do.RemoveModifier: object_edits.remove_modifier,
+    do.OwnMaterial: object_edits.set_material,
+    do.AddLight: light_edits.add_light, do.RemoveLight: light_edits.remove_light,
+    do.SetLightKind: light_edits.set_light_kind,
+}
+
 
 class World(Protocol):
     """What the reducer asks of the window it runs in."""
@@ -68,32 +79,11 @@ def _apply(state: ExplorerState, intent: do.Intent, world: World) -> None:
                 state.home_camera = home
         case do.SetEffect(name, on):
             state.scene = state.scene.with_effect(name, on)
-        case do.AddObject(kind, name, group):
-            state.scene = object_edits.add_object(state.scene, kind, name, group)
-        case do.RemoveObject(path):
-            state.scene = object_edits.remove_object(state.scene, path)
-        case do.DuplicateObject(path):
-            state.scene = object_edits.duplicate_object(state.scene, path)
-        case do.MoveObject(path, step):
-            state.scene = object_edits.move_object(state.scene, path, step)
-        case do.HideObject(path, hidden):
-            state.scene = object_edits.set_hidden(state.scene, path, hidden)
-        case do.SetOperator(path, op):
-            state.scene = object_edits.set_operator(state.scene, path, op)
-        case do.AddModifier(path, kind, name):
-            state.scene = object_edits.add_modifier(state.scene, path, kind, name)
-        case do.RemoveModifier(path, kind, index):
-            state.scene = object_edits.remove_modifier(state.scene, path, kind, index)
-        case do.OwnMaterial(path, own):
-            state.scene = object_edits.set_material(state.scene, path, own)
+        case _ if type(intent) in SCENE_EDITS:  # an edit of the objects or lights, its fields the arguments
+            fields = (getattr(intent, f.name) for f in dataclasses.fields(intent))
+            state.scene = SCENE_EDITS[type(intent)](state.scene, *fields)
         case do.SelectObject(path):
             state.selected_object = path
-        case do.AddLight(kind):
-            state.scene = light_edits.add_light(state.scene, kind)
-        case do.RemoveLight(index):
-            state.scene = light_edits.remove_light(state.scene, index)
-        case do.SetLightKind(index, kind):
-            state.scene = light_edits.set_light_kind(state.scene, index, kind)
         case do.Move() | do.Look() | do.SpeedStep() | do.SetCameraMode() | do.SetFlySpeed() | do.StopAtSurface() | \
                 do.ResetView() | do.BackOut():
             _camera(state, intent)
