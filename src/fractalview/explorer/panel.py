@@ -29,7 +29,6 @@ class Panel:
         self.widgets = Widgets()
         self.width: float | None = None  # wanted by the splitter (None: the default for the window)
         self.browser = SceneBrowser(ctx)  # the Scenes section and the file dialogs (thumbnails in ctx)
-        self.render_choices = render_panel.RenderChoices()
         self._state = lambda path: None  # how a value is marked: timeline.Timeline.state
 
     @property
@@ -291,7 +290,7 @@ class Panel:
             imgui.push_text_wrap_pos(0.0)
             imgui.text_colored(GREEN, f"wrote {jobs.last_screenshot}")
             imgui.pop_text_wrap_pos()
-        render_panel.draw(self.widgets, state, self.render_choices, (w * fields.scale, h * fields.scale), intents)
+        render_panel.draw(self.widgets, state, (w * fields.scale, h * fields.scale), intents)
 
     def _header(self, label: str, widget_id: str, flags: int = 0) -> bool:
         is_open = imgui.collapsing_header(f"{label}##{widget_id}", flags)

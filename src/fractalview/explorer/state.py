@@ -35,6 +35,9 @@ class PanelFields:
     bookmark_name: str = ""
     scale: int = 1
     keep_camera: bool = False  # switching fractal keeps the view rather than taking the fractal's own
+    render_format: str = "png"  # Render to file's choices (render_panel.py): a file_render.FORMATS key,
+    render_quality: str = "final"  # a quality preset,
+    render_passes: tuple[str, ...] = ()  # an EXR's passes
 
 
 @dataclass
