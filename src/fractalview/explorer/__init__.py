@@ -10,6 +10,11 @@
     surface.py            distance to the surface from the float64 reference DE
     progressive.py        what to draw each frame within the budget (no GL)
     gl_view.py            preview, accumulation and the picture on the screen
+    reprojection.py       the last accumulated picture reprojected across a small camera move
+    blit.py, back_buffer.py  scaled copies between framebuffers; whether the window keeps its pixels
+    panel_cache.py        imgui's draw, the docked windows drawn again only when they change
+    frame_parts.py        where a frame's time goes, for the frame log
+    object_pick.py        the object drawn at a pixel (a click on the view selects it)
     layout.py             where the panel, the splitter, the fractal area and the status bar go (no imgui, no GL)
     dock.py               the panel docked on the left and the splitter that sets its width
     status_bar.py         the status bar under the fractal: what it says (no imgui) and drawing it
@@ -17,7 +22,7 @@
     programs.py           programs per scene structure, the last good one kept on a compile error
     panel.py, widgets.py  the imgui panel, generated from the shader declarations: state in, intents out
     edits.py, undo.py     editing the Scene, and undo / redo over Scenes
-    screenshots.py        PNGs with the scene embedded, rendered over frames
+    screenshots.py        PNGs with the scene embedded: the view's own picture, or a background render
     effect_costs.py       timing each enabled effect
     hot_reload.py         watching shaders/ and reloading the catalog
     bookmarks.py          named views, kept in a file
