@@ -103,7 +103,8 @@ def test_a_hybrid_shows_the_chained_orbits_iterations_not_each_formulas(name, tm
             shown = {key.rsplit(".", 1)[1] for key in ids if key.startswith(f"{HYBRID}.slots[{k}].params.")}
             assert shown == declared - chained
         iteration_sliders = [key for key in ids if key.endswith(".iterations")]
-        assert sorted(iteration_sliders) == ["hybrid.iterations", "params.iterations"]  # the chain's; the fractal's
+        assert iteration_sliders == ["hybrid.iterations"]  # the chain's alone: the Fractal section's did nothing
+        assert not {f"params.{key}" for key in chained} & set(ids)
         app.click(f"{HYBRID}.iterations")  # the one kept is the one the chain runs by
         assert app.state.scene.hybrid["iterations"] != scene.hybrid["iterations"]
     finally:

@@ -108,7 +108,9 @@ class Panel:
             "Switching fractal keeps this camera; else it takes the fractal's own view (scenes/NAME.toml)")
         if changed:
             intents.append(do.EditField("keep_camera", keep))
-        self._params(fractals[scene.fractal].params, scene.params, ("params",), intents)
+        chained = _chained_keys(scene)  # in a hybrid, the chained orbit's: shown in its section, not here
+        self._params(tuple(p for p in fractals[scene.fractal].params if p.key not in chained), scene.params,
+                     ("params",), intents)
 
     def _hybrid(self, state, intents) -> None:
         """A scene with a [hybrid] table: the section's knobs, then each slot's range and, after slot 0
@@ -125,16 +127,15 @@ class Panel:
             return
         if imgui.is_item_hovered(imgui.HoveredFlags_.for_tooltip):
             imgui.set_tooltip(unit.help)
-        chained = {param.key for param in unit.params}
+        chained = _chained_keys(shown)
         fractals = catalog.fractals()
         imgui.separator_text("the chained orbit")
         links = hybrid_build.chain(shown)
         given_way = {k: [p.key for p in fractals[formula].params if p.key in chained]
                      for k, (formula, _, _) in enumerate(links) if formula in fractals}
         keys = list(dict.fromkeys(key for slot_keys in given_way.values() for key in slot_keys))
-        if keys:  # slot 0's are shown in the Fractal section (not here), where they do nothing in a hybrid
-            imgui.text_colored(DIM, f"These take the place of each formula's own {' and '.join(keys)}"
-                                    + (", the Fractal section's included." if given_way.get(0) else "."))
+        if keys:  # no slot shows them, the Fractal section (slot 0's) neither
+            imgui.text_colored(DIM, f"These take the place of each formula's own {' and '.join(keys)}.")
         self._params(unit.params, hybrid, (HYBRID,), intents)
         for k, (formula, params, slot) in enumerate(links):
             where = f"{HYBRID}.slots[{k}]"
@@ -321,3 +322,10 @@ class Panel:
                 if changed:
                     intents.append(do.SetValue(where, param.key, value))
 
+
+def _chained_keys(scene) -> set[str]:
+    """The keys the [hybrid] section declares (core/hybrid.glsl: iterations, bailout), which in a hybrid
+    take the place of each formula's own; none for a scene without a [hybrid] table."""
+    if not scene.hybrid or HYBRID not in catalog.sections():
+        return set()
+    return {param.key for param in catalog.sections()[HYBRID].params}
