@@ -113,3 +113,20 @@ def test_a_resize_keeps_the_picture_for_the_new_area(renderer):
     assert view.reprojection.shown and view.reprojection.anchor_size == (W, H)
     history = np.frombuffer(view.reprojection.history.read(), np.uint8).reshape(H, wider[0], 4)
     assert (history[..., 3] > 127).mean() > 0.6
+
+
+def test_a_preview_of_a_draft_quality_reprojects_the_picture_it_previews(renderer):
+    """The Viewer draws previews at the draft preset; the reprojection compares what the picture is of."""
+    from fractalview.explorer.programs import Programs
+    from fractalview.explorer.progressive import Job
+    from fractalview.model.presets import with_preset
+
+    scene = one_sample("mandelbulb")
+    view, screen, clock = _view(renderer)
+    pair = Programs(renderer).get(scene)
+    view.run(Job("tile", (W, H), (0, 0, W, H)), pair, scene)
+    moved = orbited(scene)
+    draft = with_preset(moved, "draft")
+    assert not same_but_camera(scene, draft)
+    view.run(Job("preview", (W // 4, H // 4), (0, 0, W // 4, H // 4)), pair, draft, shown=moved)
+    assert view.reprojection.shown

@@ -164,8 +164,10 @@ class GLView:
             if blend:
                 self.ctx.disable(moderngl.BLEND)
 
-    def run(self, job: Job, pair, scene: Scene) -> None:
-        """Carry out one scheduler job."""
+    def run(self, job: Job, pair, scene: Scene, shown: Scene | None = None) -> None:
+        """Carry out one scheduler job, drawing `scene`; `shown`: the scene it is a picture of, where that
+        is another (a preview's draft quality), for the reprojection to compare with what it keeps."""
+        shown = scene if shown is None else shown
         self.ctx.disable(moderngl.BLEND)
         if job.kind == "preview":
             # marched at the area's own pixel footprint: a sparse sampling of the refined picture, whose
@@ -180,19 +182,19 @@ class GLView:
             # the first frames of a move show the last picture reprojected; later ones the preview alone
             # (a reprojection a frame would cost what a bigger preview does)
             if self._clock() - self._kept_at < GESTURE_S:
-                self.reprojection.project(scene, self.size)
+                self.reprojection.project(shown, self.size)
             else:
                 self.reprojection.shown = False
             self._touch(0, 0, *self.size)
             return
         if job.restart:
             self.discard_accumulation()
-            self.reprojection.project(scene, self.size)  # where the first pass has not been yet
+            self.reprojection.project(shown, self.size)  # where the first pass has not been yet
         self._accum_empty = False
         x, y, w, h = job.region
         first = job.sample == 0
         if first:
-            self._accum_scene = scene
+            self._accum_scene = shown
         self.draw(pair, scene, job.image, job.region, self.accum_depth_fbo if first else self.accum_fbo,
                   (x, self.size[1] - y - h), job.jitter, blend=True, lens_sample=job.lens)
         box = (x, self.size[1] - y - h, x + w, self.size[1] - y)

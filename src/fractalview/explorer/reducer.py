@@ -27,9 +27,9 @@ from .state import ExplorerState, PanelFields, save_path, user_path
 from .surface import closest_approach
 from .timeline import animated
 
+# after these the last failure stays said (they report their own, or are the camera's)
 KEEPS_PROBLEM = (do.Open, do.Save, do.Screenshot, do.Answer, do.RenderToFile, do.ScreenshotRendered,
-                 do.ShotOvertaken, do.RenderEnded, do.FilesChanged, do.Move, do.Look)  # the last failure stays said after these
-
+                 do.ShotOvertaken, do.RenderEnded, do.FilesChanged, do.Move, do.Look)
 
 FIELDS = {f.name for f in dataclasses.fields(PanelFields)}
 
@@ -53,7 +53,6 @@ class World(Protocol):
 
     def finished_picture(self, scene: Scene, size: tuple[int, int], samples: int) -> Any:
         """The picture on the screen when it is `scene` at `size` with all `samples` (None: it is not)."""
-
 
 
 def apply(state: ExplorerState, intent: do.Intent, world: World) -> None:

@@ -97,7 +97,7 @@ class Viewer:
             while (job := self.scheduler.next_job(spent)) is not None:
                 t = time.perf_counter()
                 self.view.run(job, pair, preview if job.kind == "preview" else
-                              sample_scene(job.sample) if sample_scene else scene)
+                              sample_scene(job.sample) if sample_scene else scene, shown=scene)
                 self.ctx.finish()
                 took = time.perf_counter() - t
                 self.scheduler.finished(job, took)
