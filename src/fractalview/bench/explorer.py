@@ -23,7 +23,6 @@ import math
 import os
 import re
 import statistics
-import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -67,7 +66,7 @@ BLANK = 3.0  # a converged picture with a luminance spread below this (8-bit) is
 CAPTURE_AT = (0.25, 0.5, 0.75)  # shares of a motion at which the preview is read back (silhouette IoU)
 MOVING, SETTLING, IDLE = "moving", "settling", "idle"  # what a frame belonged to
 PHASES = ("open", "fly", "orbit", "drag", "toggle", "next")
-PARTS = ("sessions", "iou", "window", "flip", "idle")  # what `bench explorer --only` can name
+PARTS = ("sessions", "iou", "window", "flip", "idle")  # what `bench explorer --only` can name (explorer_report.py)
 
 
 @dataclass(frozen=True)
@@ -441,54 +440,6 @@ def measure(width: int, height: int, runs: int = 1, names: Sequence[str] | None 
                       + (f"  IoU {row['iou_sampled']}/{row['iou_coverage']}" if row["iou_frames"] else ""), flush=True)
         rounds.append(phases)
     return rounds
-
-
-def run(out: Path, width: int = 1280, height: int = 720, runs: int = 1, scenes: Sequence[str] | None = None,
-        only: Sequence[str] | None = None) -> int:
-    """The parts of PARTS named in `only` (default all; "idle" is commands/bench.py's, explorer_idle), their
-    reports into `out` (explorer-bench.md, a section a part; .csv and .png: the sessions'); 0 on success, 1
-    when a converged picture came out blank (a frame log of a black image would be fast too)."""
-    parts, out, status = set(only or PARTS), Path(out), 0
-    # the sessions' private Mesa cache lives as long as the run: the context made with it serves the later parts
-    cache = tempfile.TemporaryDirectory(prefix="fractalview-bench-explorer-mesa-")
-    try:
-        if parts & {"sessions", "iou"}:
-            status = _sessions(out, width, height, runs, scenes, "iou" in parts, cache.name)
-        _other_parts(out, parts, width, height, scenes)
-    finally:
-        cache.cleanup()
-    return status
-
-
-def _other_parts(out: Path, parts: set, width: int, height: int, scenes) -> None:
-    from .. import default_renderer
-
-    machine = machine_description(default_renderer())
-    md = out / "explorer-bench.md"
-    if "iou" in parts:
-        from ..rendering.context import headless_context
-
-        load = _loadavg()
-        rows = silhouette.shipped(headless_context(), scene_paths(("all",)) + sorted(scenes_dir().glob("anim_*.toml")))
-        put_section(md, "shipped", silhouette.report(rows, f"{machine}; load average {load} at the start, "
-                                                      f"{_loadavg()} at the end"))
-    if "window" in parts:
-        from . import explorer_window
-
-        put_section(md, "window", explorer_window.report(explorer_window.measure(scene_paths(scenes)), machine))
-    if "flip" in parts:
-        import subprocess
-
-        from ..rendering.context import headless_context
-        from . import explorer_orbit_flip
-
-        load = _loadavg()
-        results = explorer_orbit_flip.measure(headless_context(), scene_paths(scenes), (width, height))
-        commit = next((c for c in (subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True,
-                                                  text=True, cwd=where).stdout.strip()
-                                   for where in (Path(__file__).parent, Path.cwd())) if c), "unknown")
-        put_section(md, "flip", explorer_orbit_flip.report(results, (width, height), commit, f"{machine}; load "
-                                                           f"average {load} at the start, {_loadavg()} at the end"))
 
 
 def put_section(path: Path, name: str, body: str) -> None:

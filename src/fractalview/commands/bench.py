@@ -60,12 +60,12 @@ def _run_benchmark(args) -> int:
     from ..model.scene import SceneError
 
     if args.which == "explorer":
-        from ..bench import explorer, explorer_idle
+        from ..bench import explorer_idle, explorer_report
 
-        unknown = [p for p in args.only or [] if p not in explorer.PARTS]
+        unknown = [p for p in args.only or [] if p not in explorer_report.PARTS]
         if unknown:
-            raise SceneError(f"--only: unknown part {unknown[0]!r} (known: {', '.join(explorer.PARTS)})")
-        status = explorer.run(args.out, *(args.size or (1280, 720)), runs=args.runs or 1, scenes=args.scene,
+            raise SceneError(f"--only: unknown part {unknown[0]!r} (known: {', '.join(explorer_report.PARTS)})")
+        status = explorer_report.run(args.out, *(args.size or (1280, 720)), runs=args.runs or 1, scenes=args.scene,
                               only=args.only)
         if args.only and "idle" not in args.only:
             return status
