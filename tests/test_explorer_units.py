@@ -250,6 +250,28 @@ def run_frame(scheduler, now, size, changed, samples, seconds_per_pixel, log=Non
     return spent, jobs
 
 
+def test_a_pass_whose_pixels_cost_far_more_than_the_previews_cuts_its_tiles_after_the_first():
+    """The hybrid near its surface: previews at the draft quality cost a twentieth of a refined pixel, so
+    the first pass's tiles were sized for pixels 20 times cheaper, and each took 150-200 ms of a 66 ms
+    budget. After the first tile over the budget, the rest are cut to what the measured cost asks for."""
+    scheduler = Scheduler(budget_s=0.066, settle_s=0.0)
+    size, preview_cost = (1280, 720), 0.022 / 128 ** 2  # the first pass's tiles: 128 a side
+    refined = 20 * preview_cost
+    run_frame(scheduler, 0.0, size, True, 1, preview_cost)  # a preview: what the cost model learns
+    frames, t, over = [], 0.1, 0
+    while scheduler.status.phase != CONVERGED and t < 1000:
+        _, jobs = run_frame(scheduler, t, size, False, 1, refined)
+        over += sum(j.pixels * refined > 2 * 0.066 for j in jobs if j.kind == "tile")
+        frames += jobs
+        t += 0.1
+    tiles = [j.region for j in frames if j.kind == "tile"]
+    covered = np.zeros(size[::-1], int)
+    for x, y, w, h in tiles:
+        covered[y:y + h, x:x + w] += 1
+    assert (covered == 1).all()  # every pixel drawn once in the pass, however its tiles were cut
+    assert over == 1  # the first tile, before anything of the pass was measured; none after it
+
+
 def test_moving_draws_one_preview_a_frame_sized_to_the_budget():
     scheduler = Scheduler(budget_s=0.05)
     size, cost = (1280, 720), 0.25 / (1280 * 720)  # a full frame takes 250 ms

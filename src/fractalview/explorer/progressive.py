@@ -107,7 +107,7 @@ class CostModel:
 
 class Scheduler:
     def __init__(self, budget_s: float = 0.05, settle_s: float = 0.12, min_scale: float = 1 / 16,
-                 min_tile: int = 32):
+                 min_tile: int = 16):
         self.budget_s, self.settle_s = budget_s, settle_s
         self.min_scale, self.min_tile = min_scale, min_tile
         self.cost = CostModel()  # full-quality tiles (and screenshots, effect timing)
@@ -180,6 +180,8 @@ class Scheduler:
         (self.preview_cost if job.kind == "preview" else self.cost).record(job.pixels, seconds)
         if job.kind == "tile":
             self._took[job.region] = seconds
+            if seconds > self.budget_s:
+                self._cut_rest()
         self.resolution = job.image
         if job.kind == "tile" and job.restart:
             self.accumulated = 0
@@ -243,6 +245,20 @@ class Scheduler:
         self._restart_pending = self._restart_pending or restart
 
 
+    def _cut_rest(self) -> None:
+        """A tile took more than the budget: the pass's tiles were sized before its pixels' cost was known
+        (from the previews', which a draft quality makes cheaper: 20 times for a hybrid with soft shadows
+        near its surface), so the ones still to draw are cut to the side the cost just measured asks for."""
+        side = self.tile_side()
+        if not any(max(w, h) > side for _, _, w, h in self._tiles):
+            return
+        done = self._tiles_total - len(self._tiles)
+        cut = [part for tile in self._tiles for part in _cut(tile, side)]
+        left = set(self._tiles)
+        drawn = [tile for tile in self._pass if tile not in left]
+        self._tiles, self._pass = cut, drawn + cut
+        self._tiles_total = done + len(cut)
+
     def _split(self, tiles: list[Region]) -> list[Region]:
         """The last pass's tiles again, each that took over a third of the budget cut in four (each
         expected to take what the whole took, until it is drawn: a bound, not a guess), centre first."""
@@ -266,6 +282,13 @@ def plan_tiles(size: tuple[int, int], side: int) -> list[Region]:
     w, h = size
     tiles = [(x, y, min(side, w - x), min(side, h - y)) for y in range(0, h, side) for x in range(0, w, side)]
     return _centre_first(size, tiles)
+
+
+def _cut(tile: Region, side: int) -> list[Region]:
+    """A tile as tiles of at most side x side, in its place."""
+    x0, y0, w, h = tile
+    return [(x, y, min(side, x0 + w - x), min(side, y0 + h - y))
+            for y in range(y0, y0 + h, side) for x in range(x0, x0 + w, side)]
 
 
 def _centre_first(size: tuple[int, int], tiles: list[Region]) -> list[Region]:
